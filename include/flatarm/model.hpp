@@ -1,0 +1,40 @@
+#pragma once
+/// @file model.hpp
+/// Parameters turned into the constants the inverse uses, computed once per plan
+/// (Pinocchio-style: immutable parameters, precomputed model).
+
+#include "flatarm/parameters.hpp"
+
+namespace flatarm {
+
+template <class Scalar>
+struct Model {
+  Scalar mgh{};          ///< m g h [N m], negative with the paper's g
+  Scalar Ks{};           ///< joint stiffness
+  Scalar inv_Ks{};       ///< 1/Ks
+  Scalar JL{};           ///< link inertia
+  Scalar Jh{};           ///< hub inertia
+  Scalar b{};            ///< viscous friction
+  Scalar fc{};           ///< Coulomb friction
+  Scalar k_emf{};        ///< Kg Km: back-emf per motor-side rad/s [V s/rad]
+  Scalar amps_per_nm{};  ///< 1/(eta_g eta_m Kg Km): armature current per motor-side torque [A/(N m)]
+  Scalar Rm{};           ///< armature resistance
+
+  /// Precomputes from validated parameters (the caller validates; see validate()).
+  static constexpr Model from(const Parameters<Scalar>& p) noexcept {
+    Model out{};
+    out.mgh = p.m * p.g * p.h;
+    out.Ks = p.Ks;
+    out.inv_Ks = Scalar(1) / p.Ks;
+    out.JL = p.JL;
+    out.Jh = p.Jh;
+    out.b = p.b;
+    out.fc = p.fc;
+    out.k_emf = p.Kg * p.Km;
+    out.amps_per_nm = Scalar(1) / (p.eta_g * p.eta_m * p.Kg * p.Km);
+    out.Rm = p.Rm;
+    return out;
+  }
+};
+
+}  // namespace flatarm

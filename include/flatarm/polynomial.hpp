@@ -1,0 +1,265 @@
+#pragma once
+/// @file polynomial.hpp
+/// The boundary-value polynomial of order 2N+1 that meets y, y', ..., y^(N) at t1 and t2.
+/// @see Eq. (11)-(16); rest-to-rest gives Eq. (17).
+
+#include <array>
+#include <cmath>
+
+#include "flatarm/jet.hpp"
+#include "flatarm/status.hpp"
+
+namespace flatarm {
+
+namespace detail {
+
+/// k! / (k - r)!, the factor that the r-th derivative puts on delta^k; 0 when r > k.
+constexpr double falling(int k, int r) noexcept {
+  double f = 1.0;
+  for (int i = 0; i < r; ++i) f *= static_cast<double>(k - i);
+  return f;
+}
+
+constexpr double factorial(int r) noexcept { return falling(r, r); }
+
+template <int N>
+struct Matrix {
+  double a[N + 1][N + 1];
+};
+
+/// Exact rational for the compile-time inverse: its entries are ratios of small integers
+/// (126, -56, 21/2, -1, 1/24 for N = 4), so computing it exactly makes Eq. (17) come out to
+/// the last bit instead of to Gauss-Jordan round-off.
+struct Rational {
+  long long p{0};
+  long long q{1};
+  static constexpr long long gcd(long long a, long long b) noexcept {
+    a = a < 0 ? -a : a;
+    b = b < 0 ? -b : b;
+    while (b != 0) {
+      const long long t = a % b;
+      a = b;
+      b = t;
+    }
+    return a == 0 ? 1 : a;
+  }
+  static constexpr Rational make(long long p, long long q) noexcept {
+    if (q < 0) {
+      p = -p;
+      q = -q;
+    }
+    const long long g = gcd(p, q);
+    return {p / g, q / g};
+  }
+  friend constexpr Rational operator-(Rational a, Rational b) noexcept {
+    return make(a.p * b.q - b.p * a.q, a.q * b.q);
+  }
+  friend constexpr Rational operator*(Rational a, Rational b) noexcept {
+    const long long g1 = gcd(a.p, b.q), g2 = gcd(b.p, a.q);
+    return make((a.p / g1) * (b.p / g2), (a.q / g2) * (b.q / g1));
+  }
+  friend constexpr Rational operator/(Rational a, Rational b) noexcept {
+    return a * Rational::make(b.q, b.p);
+  }
+  constexpr double value() const noexcept { return static_cast<double>(p) / static_cast<double>(q); }
+};
+
+/// Inverse of the appendix's matrix (before its ^-1): row r, column j holds
+/// d^r/d delta^r of delta^(N+1+j) at delta = 1. It depends on N only, so it is computed once,
+/// at compile time and exactly (Gauss-Jordan over the rationals), and planning is a
+/// (N+1)x(N+1) product. @see Eq. (15) and the appendix's A.
+template <int N>
+constexpr Matrix<N> hermite_inverse() noexcept {
+  static_assert(N <= 8, "the exact inverse is computed in 64-bit rationals");
+  constexpr int n = N + 1;
+  Rational w[n][2 * n]{};
+  for (int r = 0; r < n; ++r) {
+    for (int j = 0; j < n; ++j) w[r][j] = Rational::make(static_cast<long long>(falling(N + 1 + j, r)), 1);
+    w[r][n + r] = Rational::make(1, 1);
+  }
+  for (int col = 0; col < n; ++col) {
+    int pivot = col;
+    while (w[pivot][col].p == 0) ++pivot;  // the matrix is invertible: a pivot exists
+    for (int j = 0; j < 2 * n; ++j) {
+      const Rational tmp = w[col][j];
+      w[col][j] = w[pivot][j];
+      w[pivot][j] = tmp;
+    }
+    const Rational d = w[col][col];
+    for (int j = 0; j < 2 * n; ++j) w[col][j] = w[col][j] / d;
+    for (int r = 0; r < n; ++r) {
+      if (r == col) continue;
+      const Rational f = w[r][col];
+      for (int j = 0; j < 2 * n; ++j) w[r][j] = w[r][j] - f * w[col][j];
+    }
+  }
+  Matrix<N> out{};
+  for (int r = 0; r < n; ++r)
+    for (int j = 0; j < n; ++j) out.a[r][j] = w[r][n + j].value();
+  return out;
+}
+
+template <int N>
+inline constexpr Matrix<N> kHermiteInverse = hermite_inverse<N>();
+
+/// Coefficients c_0..c_{2N+1} of p(delta) = sum c_k delta^k with p^(r)(0) = lo[r] and
+/// p^(r)(1) = hi[r] for r = 0..N (derivatives with respect to delta).
+/// @see Eq. (14) for the lower half, Eq. (15) for the upper half.
+template <class Scalar, int N>
+constexpr std::array<Scalar, 2 * N + 2> hermite_coefficients(const std::array<Scalar, N + 1>& lo,
+                                                           const std::array<Scalar, N + 1>& hi) noexcept {
+  std::array<Scalar, 2 * N + 2> c{};
+  for (int r = 0; r <= N; ++r) c[r] = lo[r] / Scalar(factorial(r));
+  std::array<Scalar, N + 1> rhs{};
+  for (int r = 0; r <= N; ++r) {
+    Scalar known = Scalar(0);
+    for (int k = r; k <= N; ++k) known += Scalar(falling(k, r)) * c[k];
+    rhs[r] = hi[r] - known;
+  }
+  for (int j = 0; j <= N; ++j) {
+    Scalar s = Scalar(0);
+    for (int r = 0; r <= N; ++r) s += Scalar(kHermiteInverse<N>.a[j][r]) * rhs[r];
+    c[N + 1 + j] = s;
+  }
+  return c;
+}
+
+}  // namespace detail
+
+/// Rest-to-rest boundary jet: position y, every derivative zero.
+template <class Scalar, int N = 4>
+constexpr BoundaryJet<Scalar, N> at_rest(Scalar y) noexcept {
+  BoundaryJet<Scalar, N> b{};
+  b[0] = y;
+  return b;
+}
+
+/// y(t) = sum_k c_k delta^k with delta = (t - t1)/(t2 - t1), meeting N derivatives at each end.
+///
+/// Evaluation yields y and its time derivatives up to order 4 with one Horner chain per
+/// derivative (independent chains, so they overlap in the pipeline; no pow). The table for
+/// derivative r is scaled by (t2 - t1)^-r at planning time. The polynomial is also expanded
+/// about t2, and the second half of the move is evaluated in x = (t2 - t)/(t2 - t1): then the
+/// end jet is reproduced exactly and small end velocities keep their relative accuracy (the
+/// sign of theta' decides the Coulomb term).
+template <class Scalar, int N = 4>
+class BoundaryPolynomial {
+  static_assert(N >= 1, "at least position and velocity must be matched");
+
+ public:
+  static constexpr int kOrder = N;
+  static constexpr int kDegree = 2 * N + 1;
+  using Boundary = BoundaryJet<Scalar, N>;
+  using Coefficients = std::array<Scalar, kDegree + 1>;
+
+  /// Builds the polynomial. On failure the object is left unchanged.
+  /// @see Eq. (11)-(16).
+  Result build(const Boundary& from, const Boundary& to, Scalar t1, Scalar t2) noexcept {
+    if (!std::isfinite(t1) || !std::isfinite(t2)) return Result::NonFiniteTime;
+    if (!(t2 > t1)) return Result::EmptyInterval;
+    for (int r = 0; r <= N; ++r)
+      if (!std::isfinite(from[r]) || !std::isfinite(to[r])) return Result::NonFiniteBoundary;
+    const Scalar T = t2 - t1;
+    const Scalar inv_T = Scalar(1) / T;
+    if (!std::isfinite(T) || !std::isfinite(inv_T) || !(T > Scalar(0))) return Result::EmptyInterval;
+
+    // Derivatives with respect to delta: d^r y / d delta^r = T^r y^(r).
+    Boundary lo{}, hi{}, lo_rev{}, hi_rev{};
+    Scalar Tr = Scalar(1);
+    for (int r = 0; r <= N; ++r) {
+      lo[r] = from[r] * Tr;
+      hi[r] = to[r] * Tr;
+      // q(x) = p(1 - x): q^(r)(0) = (-1)^r p^(r)(1), q^(r)(1) = (-1)^r p^(r)(0).
+      lo_rev[r] = (r % 2 == 0) ? hi[r] : -hi[r];
+      hi_rev[r] = (r % 2 == 0) ? lo[r] : -lo[r];
+      Tr *= T;
+    }
+    const Coefficients c = detail::hermite_coefficients<Scalar, N>(lo, hi);
+    const Coefficients e = detail::hermite_coefficients<Scalar, N>(lo_rev, hi_rev);
+
+    Tables fwd{}, bwd{};
+    Scalar inv_Tr = Scalar(1);
+    for (int r = 0; r <= kJetOrder; ++r) {
+      const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
+      for (int k = 0; k + r <= kDegree; ++k) {
+        const Scalar f = Scalar(detail::falling(k + r, r)) * inv_Tr;
+        fwd[r][k] = c[k + r] * f;
+        bwd[r][k] = sign * e[k + r] * f;
+        if (!std::isfinite(fwd[r][k]) || !std::isfinite(bwd[r][k])) return Result::NonFiniteBoundary;
+      }
+      inv_Tr *= inv_T;
+    }
+    coefficients_ = c;
+    fwd_ = fwd;
+    bwd_ = bwd;
+    t1_ = t1;
+    t2_ = t2;
+    inv_T_ = inv_T;
+    for (int r = 0; r <= kJetOrder; ++r) {
+      start_[r] = fwd_[r][0];
+      end_[r] = bwd_[r][0];
+    }
+    return Result::Ok;
+  }
+
+  /// Rest-to-rest move from y1 at t1 to y2 at t2 (Eq. (17) for 0 -> 0.06 rad in 1 s).
+  Result build_rest_to_rest(Scalar y1, Scalar y2, Scalar t1, Scalar t2) noexcept {
+    return build(at_rest<Scalar, N>(y1), at_rest<Scalar, N>(y2), t1, t2);
+  }
+
+  /// Writes y and its derivatives up to order 4 at time t. Outside [t1, t2] the boundary jet
+  /// is held and the phase says so; a non-finite t writes the start jet.
+  Phase evaluate(Scalar t, Jet<Scalar>& out) const noexcept {
+    if (!std::isfinite(t)) {
+      out = start_;
+      return Phase::InvalidTime;
+    }
+    if (t < t1_) {
+      out = start_;
+      return Phase::Before;
+    }
+    if (t > t2_) {
+      out = end_;
+      return Phase::After;
+    }
+    const Scalar delta = (t - t1_) * inv_T_;
+    if (delta <= Scalar(0.5)) {
+      horner(fwd_, delta, out);
+    } else {
+      horner(bwd_, (t2_ - t) * inv_T_, out);
+    }
+    return Phase::Moving;
+  }
+
+  /// Normalised coefficients: y(t) = sum_k c_k delta^k. @see Eq. (11), (17).
+  const Coefficients& coefficients() const noexcept { return coefficients_; }
+  Scalar t1() const noexcept { return t1_; }
+  Scalar t2() const noexcept { return t2_; }
+  Scalar duration() const noexcept { return t2_ - t1_; }
+  /// The jets held before t1 and after t2 (the polynomial's own jets at its ends).
+  const Jet<Scalar>& start_jet() const noexcept { return start_; }
+  const Jet<Scalar>& end_jet() const noexcept { return end_; }
+
+ private:
+  using Tables = std::array<Coefficients, kJetOrder + 1>;
+
+  static void horner(const Tables& tab, Scalar x, Jet<Scalar>& out) noexcept {
+    for (int r = 0; r <= kJetOrder; ++r) {
+      const int top = kDegree - r;
+      Scalar acc = top >= 0 ? tab[r][top < 0 ? 0 : top] : Scalar(0);
+      for (int k = top - 1; k >= 0; --k) acc = acc * x + tab[r][k];
+      out[r] = acc;
+    }
+  }
+
+  Coefficients coefficients_{};
+  Tables fwd_{};
+  Tables bwd_{};
+  Jet<Scalar> start_{};
+  Jet<Scalar> end_{};
+  Scalar t1_{0};
+  Scalar t2_{1};
+  Scalar inv_T_{1};
+};
+
+}  // namespace flatarm

@@ -1,0 +1,15 @@
+foreach(_name polynomial inverse generator)
+  add_executable(test_${_name} test_${_name}.cpp)
+  target_link_libraries(test_${_name} PRIVATE flatarm_test_support)
+  if(_name STREQUAL "generator")
+    target_link_libraries(test_${_name} PRIVATE flatarm_alloc_counter)
+  endif()
+  gtest_discover_tests(test_${_name} PROPERTIES LABELS core)
+endforeach()
+
+# The real-time contract: the generator builds and runs without exceptions and RTTI.
+add_executable(rt_build rt_build.cpp)
+target_link_libraries(rt_build PRIVATE flatarm::flatarm flatarm_warnings)
+target_compile_options(rt_build PRIVATE -fno-exceptions -fno-rtti)
+add_test(NAME core.no_exceptions_no_rtti COMMAND rt_build)
+set_tests_properties(core.no_exceptions_no_rtti PROPERTIES LABELS core)

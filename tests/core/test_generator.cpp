@@ -1,0 +1,101 @@
+// The generator: validation with the bad field named, unchanged on failure, the paper's move,
+// and no heap allocation in plan() and sample().
+
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "flatarm/generator.hpp"
+#include "flatarm_test.hpp"
+
+namespace flatarm {
+namespace {
+
+template <class Scalar>
+class GeneratorTest : public ::testing::Test {};
+using Scalars = ::testing::Types<double, float>;
+TYPED_TEST_SUITE(GeneratorTest, Scalars);
+
+TYPED_TEST(GeneratorTest, PlanAndSampleNeverAllocate) {
+  using S = TypeParam;
+  Generator<S> gen;
+  Sample<S> s{};
+  BoundaryJet<S, 4> a{S(0.1), S(0.2), S(-0.3), S(0.4), S(0)}, b{S(1), S(0), S(0.5), S(0), S(0)};
+  const long before = test::allocations();
+  S sum = 0;
+  for (int i = 0; i < 100; ++i) {
+    (void)gen.plan(Parameters<S>::table1(), a, b, S(0), S(1 + i % 3));
+    for (int k = -10; k < 1100; ++k) {
+      gen.sample(S(k) / S(1000), s);
+      sum += s.x.voltage;
+    }
+  }
+  EXPECT_EQ(test::allocations() - before, 0);
+  EXPECT_TRUE(std::isfinite(sum));
+  // The counter works: a vector allocates.
+  { std::vector<int> v(10); (void)v; }
+  EXPECT_GT(test::allocations() - before, 0);
+}
+
+TYPED_TEST(GeneratorTest, InvalidParametersAreNamedAndLeaveThePlanUnchanged) {
+  using S = TypeParam;
+  Generator<S> gen;
+  ASSERT_TRUE(gen.plan_rest_to_rest(Parameters<S>::table1(), S(0), S(0.06), S(0), S(1)).ok());
+  struct Case {
+    Field field;
+    S value;
+    ParamError error;
+  };
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const Case cases[] = {
+      {Field::m, S(0), ParamError::NotPositive},       {Field::Ks, S(-1), ParamError::NotPositive},
+      {Field::Km, S(0), ParamError::NotPositive},      {Field::Kg, S(-70), ParamError::NotPositive},
+      {Field::Jh, S(0), ParamError::NotPositive},      {Field::JL, S(0), ParamError::NotPositive},
+      {Field::Rm, S(0), ParamError::NotPositive},      {Field::b, S(-0.1), ParamError::Negative},
+      {Field::fc, S(-1), ParamError::Negative},        {Field::g, nan, ParamError::NotFinite},
+      {Field::h, std::numeric_limits<S>::infinity(), ParamError::NotFinite},
+      {Field::eta_g, S(1.5), ParamError::NotEfficiency}, {Field::eta_m, S(0), ParamError::NotEfficiency},
+  };
+  for (const Case& c : cases) {
+    Parameters<S> p = Parameters<S>::table1();
+    field_ref(p, c.field) = c.value;
+    const Status st = gen.plan_rest_to_rest(p, S(0), S(1), S(0), S(2));
+    EXPECT_EQ(st.result, Result::InvalidParameter) << field_name(c.field);
+    EXPECT_EQ(st.param.field, c.field) << field_name(c.field);
+    EXPECT_EQ(st.param.error, c.error) << field_name(c.field);
+    EXPECT_EQ(gen.polynomial().t2(), S(1));
+    EXPECT_EQ(gen.polynomial().end_jet()[0], S(0.06));
+  }
+  // Zero friction and negative h are physical.
+  Parameters<S> p = Parameters<S>::table1();
+  p.b = p.fc = S(0);
+  p.h = S(-0.06);
+  EXPECT_TRUE(gen.plan_rest_to_rest(p, S(0), S(1), S(0), S(2)).ok());
+}
+
+TEST(Parameters, NamesRoundTrip) {
+  for (const auto& f : kFields) EXPECT_EQ(field_from_name(f.name), f.field);
+  EXPECT_EQ(field_from_name("mass"), Field::none);
+  EXPECT_EQ(field_from_name(""), Field::none);
+  EXPECT_STREQ(field_name(Field::fc), "fc");
+}
+
+TEST(Generator, PaperMoveEndsAtTheTargetHoldingGravity) {
+  Generatord gen;
+  const auto p = Parameters<double>::table1();
+  ASSERT_TRUE(gen.plan_rest_to_rest(p, 0.0, 0.06, 0.0, 1.0).ok());
+  Sample<double> s{};
+  EXPECT_EQ(gen.sample(0.5, s), Phase::Moving);
+  EXPECT_NEAR(s.y[0], 0.03, 1e-15);  // the rest-to-rest polynomial is point-symmetric
+  EXPECT_EQ(gen.sample(2.0, s), Phase::After);
+  EXPECT_EQ(s.y[0], 0.06);
+  EXPECT_EQ(s.x.theta_dot, 0.0);
+  EXPECT_NEAR_REL(s.x.torque, -p.m * p.g * p.h * std::sin(0.06), 1e-14);
+  EXPECT_EQ(gen.sample(-1.0, s), Phase::Before);
+  EXPECT_EQ(s.x.voltage, 0.0);
+  // Coulomb friction alone costs fc Rm/(Kg Km) = 8.4 V while the motor turns.
+  gen.sample(0.5, s);
+  EXPECT_GT(s.x.voltage, p.fc * p.Rm / (p.Kg * p.Km));
+}
+
+}  // namespace
+}  // namespace flatarm
