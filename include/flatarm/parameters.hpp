@@ -29,6 +29,8 @@ struct Parameters {
   Scalar g{Scalar(-9.81)};     ///< gravity [m/s^2], sign as printed in Table 1
   Scalar eta_g{Scalar(1)};     ///< gearbox efficiency (0, 1]; 1 keeps the paper's numbers
   Scalar eta_m{Scalar(1)};     ///< motor efficiency (0, 1]; 1 keeps the paper's numbers
+  Scalar vmax{Scalar(15)};     ///< amplifier voltage limit [V] (Quanser UPM-1503); used by limit-aware planning
+  Scalar imax{Scalar(3)};      ///< amplifier current limit [A] (Quanser UPM-1503); used by limit-aware planning
 
   /// The paper's Table 1.
   static constexpr Parameters table1() noexcept { return Parameters{}; }
@@ -36,12 +38,13 @@ struct Parameters {
   template <class Other>
   constexpr Parameters<Other> cast() const noexcept {
     return {Other(m),  Other(Ks), Other(h), Other(Km), Other(Kg), Other(Jh),    Other(JL),
-            Other(Rm), Other(b),  Other(fc), Other(g), Other(eta_g), Other(eta_m)};
+            Other(Rm), Other(b),  Other(fc), Other(g), Other(eta_g), Other(eta_m),
+            Other(vmax), Other(imax)};
   }
 };
 
 /// Names every parameter, in declaration order; the names are the TOML keys.
-enum class Field : std::uint8_t { m, Ks, h, Km, Kg, Jh, JL, Rm, b, fc, g, eta_g, eta_m, none };
+enum class Field : std::uint8_t { m, Ks, h, Km, Kg, Jh, JL, Rm, b, fc, g, eta_g, eta_m, vmax, imax, none };
 
 inline constexpr std::size_t kFieldCount = static_cast<std::size_t>(Field::none);
 
@@ -70,6 +73,8 @@ inline constexpr std::array<FieldInfo, kFieldCount> kFields{{
     {Field::g, "g", "m/s^2", "gravity (negative: y = 0 hangs down)", Rule::Finite},
     {Field::eta_g, "eta_g", "-", "gearbox efficiency", Rule::Efficiency},
     {Field::eta_m, "eta_m", "-", "motor efficiency", Rule::Efficiency},
+    {Field::vmax, "vmax", "V", "amplifier voltage limit", Rule::Positive},
+    {Field::imax, "imax", "A", "amplifier current limit", Rule::Positive},
 }};
 
 constexpr const char* field_name(Field f) noexcept {
@@ -99,6 +104,8 @@ constexpr Scalar& field_ref(Parameters<Scalar>& p, Field f) noexcept {
     case Field::g: return p.g;
     case Field::eta_g: return p.eta_g;
     case Field::eta_m: return p.eta_m;
+    case Field::vmax: return p.vmax;
+    case Field::imax: return p.imax;
     case Field::none: break;
   }
   return p.m;  // unreachable for valid fields
