@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(flatarm_consumer LANGUAGES CXX)
+find_package(flatarm 0.1 CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE flatarm::flatarm)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
