@@ -1,1 +1,17 @@
-# Benchmarks: see bench/README or the README's Performance section.
+# flatarm_bench: latency distribution against the arithmetic floor, planning, batch, simulator.
+# Measured with the build's own flags (Release: -O3 -DNDEBUG unless CMAKE_CXX_FLAGS adds more).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_cfg)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_cfg}}" FLATARM_BENCH_FLAGS)
+configure_file(bench_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/bench_config.hpp @ONLY)
+
+if(TARGET flatarm_sim)
+  set(_bench_sim simulate_sim.cpp)
+else()
+  set(_bench_sim simulate_none.cpp)
+endif()
+add_executable(flatarm_bench main.cpp ${_bench_sim})
+target_include_directories(flatarm_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(flatarm_bench PRIVATE flatarm::flatarm flatarm_warnings)
+if(TARGET flatarm_sim)
+  target_link_libraries(flatarm_bench PRIVATE flatarm_sim)
+endif()

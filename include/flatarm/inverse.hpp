@@ -46,20 +46,29 @@ template <class Scalar>
 inline void inverse(const Model<Scalar>& md, const Jet<Scalar>& y, MotionState<Scalar>& x) noexcept {
   using std::cos;
   using std::sin;
-  const Scalar s = sin(y[0]);
-  const Scalar c = cos(y[0]);
+  // Read the jet element by element: it has usually just been stored, and loading it back in
+  // pairs would miss store-to-load forwarding.
+  const Scalar y0 = y[0], y1 = y[1], y2 = y[2], y3 = y[3], y4 = y[4];
+  const Scalar s = sin(y0);
+  const Scalar c = cos(y0);
+  // Products that do not need sin/cos are formed first, so that few dependent operations
+  // follow sin/cos (that chain is the sample's latency).
+  const Scalar A = md.mgh * md.inv_Ks, B = md.JL * md.inv_Ks;  // alpha = A sin y - B y''
+  const Scalar Ay1 = A * y1, Ay2 = A * y2, Ay1y1 = Ay1 * y1;
   // alpha and its derivatives from JL y'' + Ks alpha - mgh sin y = 0.
-  const Scalar spring = md.mgh * s - md.JL * y[2];  // = Ks alpha
+  const Scalar spring = md.mgh * s - md.JL * y2;  // = Ks alpha
   x.alpha = spring * md.inv_Ks;
-  x.alpha_dot = (md.mgh * c * y[1] - md.JL * y[3]) * md.inv_Ks;
-  x.alpha_ddot = (md.mgh * (c * y[2] - s * y[1] * y[1]) - md.JL * y[4]) * md.inv_Ks;
-  x.theta = y[0] - x.alpha;
-  x.theta_dot = y[1] - x.alpha_dot;
-  x.theta_ddot = y[2] - x.alpha_ddot;
-  // Motor equation solved for tau.
-  x.torque = md.Jh * x.theta_ddot - spring + md.b * x.theta_dot + md.fc * sgn(x.theta_dot);
+  x.alpha_dot = c * Ay1 - B * y3;
+  x.alpha_ddot = (c * Ay2 - s * Ay1y1) - B * y4;
+  x.theta = y0 - x.alpha;
+  x.theta_dot = y1 - x.alpha_dot;
+  x.theta_ddot = y2 - x.alpha_ddot;
+  // Motor equation solved for tau; the Coulomb term as a select (cheaper than sgn's
+  // compare-convert-multiply, and it is on the critical path).
+  const Scalar coulomb = x.theta_dot > Scalar(0) ? md.fc : (x.theta_dot < Scalar(0) ? -md.fc : Scalar(0));
+  x.torque = (md.Jh * x.theta_ddot + (md.b * x.theta_dot - spring)) + coulomb;
   x.current = x.torque * md.amps_per_nm;
-  x.voltage = md.Rm * x.current + md.k_emf * x.theta_dot;
+  x.voltage = (md.Rm * md.amps_per_nm) * x.torque + md.k_emf * x.theta_dot;
 }
 
 }  // namespace flatarm

@@ -22,6 +22,9 @@ constexpr double falling(int k, int r) noexcept {
 
 constexpr double factorial(int r) noexcept { return falling(r, r); }
 
+/// Reads the derivative tables for the batch evaluator (batch.hpp).
+struct BatchAccess;
+
 template <int N>
 struct Matrix {
   double a[N + 1][N + 1];
@@ -136,8 +139,8 @@ constexpr BoundaryJet<Scalar, N> at_rest(Scalar y) noexcept {
 
 /// y(t) = sum_k c_k delta^k with delta = (t - t1)/(t2 - t1), meeting N derivatives at each end.
 ///
-/// Evaluation yields y and its time derivatives up to order 4 with one Horner chain per
-/// derivative (independent chains, so they overlap in the pipeline; no pow). The table for
+/// Evaluation yields y and its time derivatives up to order 4 with one Estrin sum per
+/// derivative (independent and short chains, so they overlap in the pipeline; no pow). The table for
 /// derivative r is scaled by (t2 - t1)^-r at planning time. The polynomial is also expanded
 /// about t2, and the second half of the move is evaluated in x = (t2 - t)/(t2 - t1): then the
 /// end jet is reproduced exactly and small end velocities keep their relative accuracy (the
@@ -224,9 +227,9 @@ class BoundaryPolynomial {
     }
     const Scalar delta = (t - t1_) * inv_T_;
     if (delta <= Scalar(0.5)) {
-      horner(fwd_, delta, out);
+      jet(fwd_, delta, out);
     } else {
-      horner(bwd_, (t2_ - t) * inv_T_, out);
+      jet(bwd_, (t2_ - t) * inv_T_, out);
     }
     return Phase::Moving;
   }
@@ -241,15 +244,44 @@ class BoundaryPolynomial {
   const Jet<Scalar>& end_jet() const noexcept { return end_; }
 
  private:
+  friend struct detail::BatchAccess;
   using Tables = std::array<Coefficients, kJetOrder + 1>;
 
-  static void horner(const Tables& tab, Scalar x, Jet<Scalar>& out) noexcept {
-    for (int r = 0; r <= kJetOrder; ++r) {
-      const int top = kDegree - r;
-      Scalar acc = top >= 0 ? tab[r][top < 0 ? 0 : top] : Scalar(0);
-      for (int k = top - 1; k >= 0; --k) acc = acc * x + tab[r][k];
-      out[r] = acc;
+  static void jet(const Tables& tab, Scalar x, Jet<Scalar>& out) noexcept { jet_from<0>(tab, x, out); }
+
+  /// One chain per derivative r (a table row of kDegree + 1 - r terms), unrolled at compile time.
+  template <int r>
+  static void jet_from(const Tables& tab, Scalar x, Jet<Scalar>& out) noexcept {
+    if constexpr (r <= kJetOrder) {
+      constexpr int terms = kDegree + 1 - r;
+      if constexpr (terms > 0)
+        out[r] = estrin<terms>(tab[r].data(), x);
+      else
+        out[r] = Scalar(0);
+      jet_from<r + 1>(tab, x, out);
     }
+  }
+
+  /// sum_{k<n} a[k] x^k by Estrin's scheme: neighbouring terms paired with x, the pairs paired
+  /// with x^2, then x^4...: about log2(n) dependent multiply-adds instead of Horner's n - 1,
+  /// and that chain is what a sample waits for before its sin and cos. Round-off is of the
+  /// same order as Horner's on [0, 1/2], where both halves of the move are evaluated.
+  template <int n>
+  static Scalar estrin(const Scalar* a, Scalar x) noexcept {
+    // Fully unrolled so that b stays in registers (GCC and Clang both read this pragma).
+    Scalar b[(n + 1) / 2];
+#pragma GCC unroll 16
+    for (int i = 0; i < n / 2; ++i) b[i] = a[2 * i] + a[2 * i + 1] * x;
+    if (n % 2 != 0) b[n / 2] = a[n - 1];
+    Scalar p = x * x;
+#pragma GCC unroll 8
+    for (int m = (n + 1) / 2; m > 1; m = (m + 1) / 2) {
+#pragma GCC unroll 16
+      for (int i = 0; i < m / 2; ++i) b[i] = b[2 * i] + b[2 * i + 1] * p;
+      if (m % 2 != 0) b[m / 2] = b[m - 1];
+      p = p * p;
+    }
+    return b[0];
   }
 
   Coefficients coefficients_{};

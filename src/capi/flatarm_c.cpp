@@ -1,0 +1,240 @@
+// The C interface over flatarm::Generator<float> and <double>. The C structs mirror the C++
+// ones member by member (checked below), and the caller's opaque block holds a Generator
+// constructed in place: no allocation, no exceptions, no RTTI.
+#include "flatarm/c/flatarm.h"
+
+#include <new>
+#include <type_traits>
+
+#include "flatarm/generator.hpp"
+
+namespace {
+
+using flatarm::Field;
+using flatarm::ParamError;
+using flatarm::Phase;
+using flatarm::Result;
+
+// The C enums are the C++ ones spelled in C: a cast converts between them.
+static_assert(FLATARM_OK == int(Result::Ok) && FLATARM_INVALID_PARAMETER == int(Result::InvalidParameter) &&
+              FLATARM_NONFINITE_BOUNDARY == int(Result::NonFiniteBoundary) &&
+              FLATARM_NONFINITE_TIME == int(Result::NonFiniteTime) &&
+              FLATARM_EMPTY_INTERVAL == int(Result::EmptyInterval));
+static_assert(FLATARM_PHASE_BEFORE == int(Phase::Before) && FLATARM_PHASE_MOVING == int(Phase::Moving) &&
+              FLATARM_PHASE_AFTER == int(Phase::After) &&
+              FLATARM_PHASE_INVALID_TIME == int(Phase::InvalidTime));
+static_assert(FLATARM_PARAM_OK == int(ParamError::None) &&
+              FLATARM_PARAM_NOT_FINITE == int(ParamError::NotFinite) &&
+              FLATARM_PARAM_NOT_POSITIVE == int(ParamError::NotPositive) &&
+              FLATARM_PARAM_NEGATIVE == int(ParamError::Negative) &&
+              FLATARM_PARAM_NOT_EFFICIENCY == int(ParamError::NotEfficiency));
+static_assert(FLATARM_FIELD_M == int(Field::m) && FLATARM_FIELD_KS == int(Field::Ks) &&
+              FLATARM_FIELD_H == int(Field::h) && FLATARM_FIELD_KM == int(Field::Km) &&
+              FLATARM_FIELD_KG == int(Field::Kg) && FLATARM_FIELD_JH == int(Field::Jh) &&
+              FLATARM_FIELD_JL == int(Field::JL) && FLATARM_FIELD_RM == int(Field::Rm) &&
+              FLATARM_FIELD_B == int(Field::b) && FLATARM_FIELD_FC == int(Field::fc) &&
+              FLATARM_FIELD_G == int(Field::g) && FLATARM_FIELD_ETA_G == int(Field::eta_g) &&
+              FLATARM_FIELD_ETA_M == int(Field::eta_m) && FLATARM_FIELD_VMAX == int(Field::vmax) &&
+              FLATARM_FIELD_IMAX == int(Field::imax) && FLATARM_FIELD_NONE == int(Field::none));
+// A parameter added to flatarm::Parameters must be added to the C structs too.
+static_assert(sizeof(flatarm_params_f) == flatarm::kFieldCount * sizeof(float));
+static_assert(sizeof(flatarm_params_d) == flatarm::kFieldCount * sizeof(double));
+static_assert(FLATARM_BOUNDARY_SIZE == flatarm::Generator<float>::Polynomial::kOrder + 1);
+static_assert(FLATARM_JET_SIZE == flatarm::kJetOrder + 1);
+
+template <class S>
+struct CTypes;
+template <>
+struct CTypes<float> {
+  using Gen = flatarm_generator_f;
+  using Params = flatarm_params_f;
+  using Values = flatarm_values_f;
+};
+template <>
+struct CTypes<double> {
+  using Gen = flatarm_generator_d;
+  using Params = flatarm_params_d;
+  using Values = flatarm_values_d;
+};
+
+template <class S>
+constexpr bool fits() {
+  using G = flatarm::Generator<S>;
+  using C = typename CTypes<S>::Gen;
+  // Trivially destructible: the C side never has to destroy the state.
+  return sizeof(G) <= sizeof(C) && alignof(G) <= alignof(C) && std::is_trivially_destructible_v<G> &&
+         std::is_trivially_copyable_v<G>;
+}
+static_assert(fits<float>(),
+              "flatarm_generator_f is too small or under-aligned: raise FLATARM_GENERATOR_WORDS");
+static_assert(fits<double>(),
+              "flatarm_generator_d is too small or under-aligned: raise FLATARM_GENERATOR_WORDS");
+
+template <class S>
+flatarm::Generator<S>& state(typename CTypes<S>::Gen* g) noexcept {
+  return *std::launder(reinterpret_cast<flatarm::Generator<S>*>(g->storage_));
+}
+template <class S>
+const flatarm::Generator<S>& state(const typename CTypes<S>::Gen* g) noexcept {
+  return *std::launder(reinterpret_cast<const flatarm::Generator<S>*>(g->storage_));
+}
+
+template <class S, class C>
+flatarm::Parameters<S> to_cpp(const C& c) noexcept {
+  flatarm::Parameters<S> p;
+  p.m = c.m;
+  p.Ks = c.Ks;
+  p.h = c.h;
+  p.Km = c.Km;
+  p.Kg = c.Kg;
+  p.Jh = c.Jh;
+  p.JL = c.JL;
+  p.Rm = c.Rm;
+  p.b = c.b;
+  p.fc = c.fc;
+  p.g = c.g;
+  p.eta_g = c.eta_g;
+  p.eta_m = c.eta_m;
+  p.vmax = c.vmax;
+  p.imax = c.imax;
+  return p;
+}
+
+template <class S, class C>
+void to_c(const flatarm::Parameters<S>& p, C& c) noexcept {
+  c.m = p.m;
+  c.Ks = p.Ks;
+  c.h = p.h;
+  c.Km = p.Km;
+  c.Kg = p.Kg;
+  c.Jh = p.Jh;
+  c.JL = p.JL;
+  c.Rm = p.Rm;
+  c.b = p.b;
+  c.fc = p.fc;
+  c.g = p.g;
+  c.eta_g = p.eta_g;
+  c.eta_m = p.eta_m;
+  c.vmax = p.vmax;
+  c.imax = p.imax;
+}
+
+void report(flatarm_param_check* bad, flatarm::ParamCheck check) noexcept {
+  if (bad == nullptr) return;
+  bad->field = static_cast<flatarm_field>(check.field);
+  bad->error = static_cast<flatarm_param_error>(check.error);
+}
+
+template <class S>
+flatarm_result validate(const typename CTypes<S>::Params* p, flatarm_param_check* bad) noexcept {
+  report(bad, {});
+  if (p == nullptr) return FLATARM_NULL_ARGUMENT;
+  const flatarm::ParamCheck check = flatarm::validate(to_cpp<S>(*p));
+  report(bad, check);
+  return check.ok() ? FLATARM_OK : FLATARM_INVALID_PARAMETER;
+}
+
+template <class S>
+flatarm_result plan(typename CTypes<S>::Gen* gen, const typename CTypes<S>::Params* p, const S* from,
+                    const S* to, S t1, S t2, flatarm_param_check* bad) noexcept {
+  report(bad, {});
+  if (gen == nullptr || p == nullptr || from == nullptr || to == nullptr) return FLATARM_NULL_ARGUMENT;
+  typename flatarm::Generator<S>::Boundary lo{}, hi{};
+  for (int r = 0; r < FLATARM_BOUNDARY_SIZE; ++r) {
+    lo[r] = from[r];
+    hi[r] = to[r];
+  }
+  const flatarm::Status st = state<S>(gen).plan(to_cpp<S>(*p), lo, hi, t1, t2);
+  report(bad, st.param);
+  return static_cast<flatarm_result>(st.result);
+}
+
+template <class S>
+flatarm_result plan_rest_to_rest(typename CTypes<S>::Gen* gen, const typename CTypes<S>::Params* p, S y1,
+                                 S y2, S t1, S t2, flatarm_param_check* bad) noexcept {
+  const S from[FLATARM_BOUNDARY_SIZE] = {y1};
+  const S to[FLATARM_BOUNDARY_SIZE] = {y2};
+  return plan<S>(gen, p, from, to, t1, t2, bad);
+}
+
+// Generator::sample's two steps, into locals that need no zeroing: a value-initialised
+// flatarm::Sample would cost a memset of 60 bytes per call, about 60 instructions on a
+// Cortex-M4, a sixth of the sample. tests/capi checks the result against Generator::sample.
+template <class S>
+flatarm_phase sample(const typename CTypes<S>::Gen* gen, S t, typename CTypes<S>::Values* out) noexcept {
+  const flatarm::Generator<S>& g = state<S>(gen);
+  flatarm::Jet<S> y;  // written whole by evaluate()
+  flatarm::MotionState<S> x;
+  const flatarm::Phase phase = g.polynomial().evaluate(t, y);
+  flatarm::inverse(g.model(), y, x);
+  out->t = t;
+  for (int r = 0; r < FLATARM_JET_SIZE; ++r) out->y[r] = y[r];
+  out->theta = x.theta;
+  out->theta_dot = x.theta_dot;
+  out->alpha = x.alpha;
+  out->alpha_dot = x.alpha_dot;
+  out->theta_ddot = x.theta_ddot;
+  out->alpha_ddot = x.alpha_ddot;
+  out->torque = x.torque;
+  out->current = x.current;
+  out->voltage = x.voltage;
+  out->phase = static_cast<flatarm_phase>(phase);
+  return out->phase;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* flatarm_result_name(flatarm_result r) {
+  if (r == FLATARM_NULL_ARGUMENT) return "null argument";
+  return flatarm::describe(static_cast<Result>(r));
+}
+const char* flatarm_field_name(flatarm_field f) { return flatarm::field_name(static_cast<Field>(f)); }
+const char* flatarm_param_error_name(flatarm_param_error e) {
+  return flatarm::describe(static_cast<ParamError>(e));
+}
+
+void flatarm_params_default_f(flatarm_params_f* p) {
+  if (p != nullptr) to_c(flatarm::Parameters<float>::table1(), *p);
+}
+flatarm_result flatarm_params_validate_f(const flatarm_params_f* p, flatarm_param_check* bad) {
+  return validate<float>(p, bad);
+}
+void flatarm_generator_init_f(flatarm_generator_f* gen) {
+  if (gen != nullptr) ::new (static_cast<void*>(gen->storage_)) flatarm::Generator<float>();
+}
+flatarm_result flatarm_plan_f(flatarm_generator_f* gen, const flatarm_params_f* p, const float from[],
+                              const float to[], float t1, float t2, flatarm_param_check* bad) {
+  return plan<float>(gen, p, from, to, t1, t2, bad);
+}
+flatarm_result flatarm_plan_rest_to_rest_f(flatarm_generator_f* gen, const flatarm_params_f* p, float y1,
+                                           float y2, float t1, float t2, flatarm_param_check* bad) {
+  return plan_rest_to_rest<float>(gen, p, y1, y2, t1, t2, bad);
+}
+flatarm_phase flatarm_sample_f(const flatarm_generator_f* gen, float t, flatarm_values_f* out) {
+  return sample<float>(gen, t, out);
+}
+
+void flatarm_params_default_d(flatarm_params_d* p) {
+  if (p != nullptr) to_c(flatarm::Parameters<double>::table1(), *p);
+}
+flatarm_result flatarm_params_validate_d(const flatarm_params_d* p, flatarm_param_check* bad) {
+  return validate<double>(p, bad);
+}
+void flatarm_generator_init_d(flatarm_generator_d* gen) {
+  if (gen != nullptr) ::new (static_cast<void*>(gen->storage_)) flatarm::Generator<double>();
+}
+flatarm_result flatarm_plan_d(flatarm_generator_d* gen, const flatarm_params_d* p, const double from[],
+                              const double to[], double t1, double t2, flatarm_param_check* bad) {
+  return plan<double>(gen, p, from, to, t1, t2, bad);
+}
+flatarm_result flatarm_plan_rest_to_rest_d(flatarm_generator_d* gen, const flatarm_params_d* p, double y1,
+                                           double y2, double t1, double t2, flatarm_param_check* bad) {
+  return plan_rest_to_rest<double>(gen, p, y1, y2, t1, t2, bad);
+}
+flatarm_phase flatarm_sample_d(const flatarm_generator_d* gen, double t, flatarm_values_d* out) {
+  return sample<double>(gen, t, out);
+}
+
+}  // extern "C"

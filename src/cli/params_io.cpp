@@ -1,0 +1,182 @@
+#include "params_io.hpp"
+
+#include <CLI/CLI.hpp>
+#include <toml++/toml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "csv.hpp"
+#include "number.hpp"
+#include "output_file.hpp"
+
+namespace flatarm::cli {
+
+namespace {
+
+const char* rule_text(Rule rule) {
+  switch (rule) {
+    case Rule::Finite: return "finite";
+    case Rule::Positive: return "must be > 0";
+    case Rule::NonNegative: return "must be >= 0";
+    case Rule::Efficiency: return "must be in (0, 1]";
+  }
+  return "";
+}
+
+std::string known_keys() {
+  std::string s;
+  for (const auto& info : kFields) {
+    if (!s.empty()) s += ", ";
+    s += info.name;
+  }
+  return s;
+}
+
+std::string where(std::string_view source_name, const toml::source_region& region) {
+  std::ostringstream os;
+  os << source_name << ':' << region.begin.line << ": ";
+  return os.str();
+}
+
+/// A double as a TOML float: shortest round-trip digits, with ".0" when they look like an integer.
+std::string toml_float(double v) {
+  std::string s = format_number(v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // 'n': inf, nan
+  return s;
+}
+
+}  // namespace
+
+void add_param_options(CLI::App& app, ParamSource& source) {
+  app.add_option("--params", source.file, "TOML file of parameters (see `flatarm params`)")
+      ->type_name("FILE")
+      ->check(non_empty_path());
+  app.add_option("--set", source.sets, "override one parameter, after --params (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
+bool load_toml(std::string_view toml_text, std::string_view source_name, Parameters<double>& p,
+               std::string& error) {
+  toml::table table;
+  try {
+    table = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    error = where(source_name, e.source()) + "invalid TOML: " + std::string(e.description());
+    return false;
+  }
+  for (const auto& [key, node] : table) {
+    const Field field = field_from_name(key.str());
+    if (field == Field::none) {
+      error = where(source_name, key.source()) + "unknown parameter '" + std::string(key.str()) +
+              "' (known: " + known_keys() + ")";
+      return false;
+    }
+    double value = 0;
+    if (const auto* f = node.as_floating_point()) {
+      value = f->get();
+    } else if (const auto* i = node.as_integer()) {
+      value = static_cast<double>(i->get());
+    } else {
+      error = where(source_name, node.source()) + "parameter " + std::string(key.str()) + " must be a number";
+      return false;
+    }
+    field_ref(p, field) = value;
+  }
+  return true;
+}
+
+bool load_toml_file(const std::string& path, Parameters<double>& p, std::string& error) {
+  // A parameter file is a few hundred bytes; the cap keeps /dev/zero and the like finite.
+  constexpr std::streamsize kMaxBytes = 1 << 20;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "--params: cannot read '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  std::string text(static_cast<std::size_t>(kMaxBytes) + 1, '\0');
+  in.read(text.data(), kMaxBytes + 1);
+  if (in.bad()) {
+    error = "--params: cannot read '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  if (in.gcount() > kMaxBytes) {
+    error = "--params: '" + path + "' is larger than 1 MiB";
+    return false;
+  }
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return load_toml(text, path, p, error);
+}
+
+bool apply_set(std::string_view assignment, Parameters<double>& p, std::string& error) {
+  const auto eq = assignment.find('=');
+  const std::string shown(assignment);
+  if (eq == std::string_view::npos) {
+    error = "--set '" + shown + "': expected KEY=VALUE";
+    return false;
+  }
+  const std::string_view key = assignment.substr(0, eq);
+  const Field field = field_from_name(key);
+  if (field == Field::none) {
+    error =
+        "--set '" + shown + "': unknown parameter '" + std::string(key) + "' (known: " + known_keys() + ")";
+    return false;
+  }
+  double value = 0;
+  if (!parse_finite(assignment.substr(eq + 1), value)) {
+    error = "--set '" + shown + "': '" + std::string(assignment.substr(eq + 1)) + "' is not a finite number";
+    return false;
+  }
+  field_ref(p, field) = value;
+  return true;
+}
+
+bool load_parameters(const ParamSource& source, Parameters<double>& p, std::string& error) {
+  p = Parameters<double>::table1();
+  if (!source.file.empty() && !load_toml_file(source.file, p, error)) return false;
+  for (const auto& s : source.sets)
+    if (!apply_set(s, p, error)) return false;
+  return true;
+}
+
+template <class Scalar>
+std::string check_parameters(const Parameters<Scalar>& p) {
+  const ParamCheck check = validate(p);
+  if (check.ok()) return {};
+  return std::string("parameter ") + field_name(check.field) + " " + describe(check.error) + " (got " +
+         format_number(field_value(p, check.field)) + ")";
+}
+
+template std::string check_parameters(const Parameters<double>&);
+template std::string check_parameters(const Parameters<float>&);
+
+std::string dump_toml(const Parameters<double>& p) {
+  std::string s =
+      "# flatarm physical parameters, SI units. The defaults are Table 1 of Markus, \"Flatness\n"
+      "# based Feed-forward Control of a Flexible Robot Arm under Gravity and Joint Friction\".\n"
+      "# Use with: flatarm plan --params FILE [--set KEY=VALUE ...]. Unknown keys are errors.\n";
+  for (const auto& info : kFields) {
+    s += "\n# ";
+    s += info.description;
+    s += " [";
+    s += info.unit;
+    s += "]";
+    if (info.rule != Rule::Finite) {
+      s += ", ";
+      s += rule_text(info.rule);
+    }
+    s += "\n";
+    s += info.name;
+    s += " = ";
+    s += toml_float(field_value(p, info.field));
+    s += "\n";
+  }
+  return s;
+}
+
+}  // namespace flatarm::cli

@@ -1,0 +1,269 @@
+// `flatarm simulate`: drives the reference plant (flatarm::sim, CVODE) with a move's
+// feed-forward (or 0 V) and writes the plant's trajectory as CSV, a summary on stderr.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "command.hpp"
+#include "csv.hpp"
+#include "flatarm/sim/sim.hpp"
+#include "number.hpp"
+#include "output_file.hpp"
+#include "params_io.hpp"
+#include "plan_limits.hpp"
+#include "plan_options.hpp"
+#include "run.hpp"
+
+namespace flatarm::cli {
+
+namespace {
+
+inline constexpr const char* kSimulateHeader = "t,theta,theta_dot,alpha,alpha_dot,y,voltage,y_ref,error";
+
+struct SimulateCommand {
+  PlanOptions plan;
+  std::string input{"feedforward"};
+  std::string x0;
+  std::string t_end;
+  ParamSource plant;  ///< --plant-params FILE, --plant-set KEY=VALUE (over the planner's)
+  std::string rtol;
+  std::string atol;
+  std::string method{"adams"};
+  std::string tanh_velocity;
+  bool zoh{false};
+  std::string output;
+};
+
+bool parse_option(const std::string& text, const char* option, double& out, std::string& error) {
+  if (parse_finite(text, out)) return true;
+  error = std::string(option) + ": '" + text + "' is not a finite number";
+  return false;
+}
+
+bool parse_x0(const std::string& text, sim::PlantState& x, std::string& error) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    double value = 0;
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!parse_finite(part, value)) {
+      error = "--x0: '" + part + "' is not a finite number (expected THETA,THETA_DOT,ALPHA,ALPHA_DOT)";
+      return false;
+    }
+    v.push_back(value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 4) {
+    error = "--x0: expected 4 numbers THETA,THETA_DOT,ALPHA,ALPHA_DOT, got " + std::to_string(v.size());
+    return false;
+  }
+  x = {v[0], v[1], v[2], v[3]};
+  return true;
+}
+
+/// The plant: the planner's parameters, then --plant-params, then each --plant-set.
+bool plant_parameters(const SimulateCommand& cmd, const Plan& plan, Parameters<double>& p, std::string& error) {
+  p = plan.params;
+  if (!cmd.plant.file.empty() && !load_toml_file(cmd.plant.file, p, error)) {
+    error = "--plant-params: " + error;
+    return false;
+  }
+  for (const std::string& s : cmd.plant.sets)
+    if (!apply_set(s, p, error)) {
+      error = "--plant-set: " + error;
+      return false;
+    }
+  if (std::string why = check_parameters(p); !why.empty()) {
+    error = "plant " + why;
+    return false;
+  }
+  return true;
+}
+
+struct Setup {
+  Plan plan;
+  Parameters<double> plant;
+  bool feedforward{true};
+  sim::PlantState x0{};
+  double t_end{0};
+  bool zoh{false};
+  SampleGrid grid{};
+  sim::Options options{};
+};
+
+bool resolve(const SimulateCommand& cmd, Setup& s, std::string& error) {
+  if (!resolve_plan(cmd.plan, s.plan, error)) return false;
+  if (cmd.input != "feedforward" && cmd.input != "zero") {
+    error = "--input: '" + cmd.input + "' is not one of feedforward, zero";
+    return false;
+  }
+  s.feedforward = cmd.input == "feedforward";
+  // A float generator evaluated at float(t) is a staircase in t (steps of one float ulp): only
+  // its samples at the control rate, held, are meaningful, which is what firmware outputs.
+  s.zoh = cmd.zoh || s.plan.scalar == ScalarType::Float;
+  if (!plant_parameters(cmd, s.plan, s.plant, error)) return false;
+  const double t1 = s.plan.t1;
+  if (cmd.x0.empty()) {
+    Sample<double> at{};
+    s.plan.generator_d.sample(t1, at);
+    s.x0 = {at.x.theta, at.x.theta_dot, at.x.alpha, at.x.alpha_dot};
+  } else if (!parse_x0(cmd.x0, s.x0, error)) {
+    return false;
+  }
+  s.t_end = s.plan.t2 + s.plan.hold;
+  if (!cmd.t_end.empty() && !parse_option(cmd.t_end, "--t-end", s.t_end, error)) return false;
+  if (!(s.t_end > t1)) {
+    error = "--t-end: must be greater than t1 = " + format_number(t1);
+    return false;
+  }
+  if (!cmd.rtol.empty() && !parse_option(cmd.rtol, "--rtol", s.options.rtol, error)) return false;
+  if (!cmd.atol.empty() && !parse_option(cmd.atol, "--atol", s.options.atol, error)) return false;
+  if (!(s.options.rtol > 0) || !(s.options.atol > 0)) {
+    error = std::string(!(s.options.rtol > 0) ? "--rtol" : "--atol") + ": must be > 0";
+    return false;
+  }
+  if (cmd.method != "adams" && cmd.method != "bdf") {
+    error = "--method: '" + cmd.method + "' is not one of adams, bdf";
+    return false;
+  }
+  s.options.method = cmd.method == "bdf" ? sim::Method::Bdf : sim::Method::Adams;
+  if (!cmd.tanh_velocity.empty()) {
+    if (!parse_option(cmd.tanh_velocity, "--tanh-friction", s.options.tanh_velocity, error)) return false;
+    if (!(s.options.tanh_velocity > 0)) {
+      error = "--tanh-friction: must be > 0";
+      return false;
+    }
+  }
+  if (!make_grid(t1, s.t_end, s.plan.rate, s.grid, error)) return false;
+  s.options.output_times.reserve(s.grid.count);
+  for (std::uint64_t k = 0; k < s.grid.count; ++k)
+    s.options.output_times.push_back(std::fmin(s.grid.time(k), s.t_end));
+  return true;
+}
+
+sim::Input make_input(const Setup& s) {
+  if (!s.feedforward) return sim::zero_voltage();
+  if (s.plan.sequence.active) return sequence_feedforward_input(s.plan);
+  sim::Input in = sim::feedforward_input(s.plan.generator_d);
+  if (s.plan.scalar == ScalarType::Float) {
+    // The firmware's float feed-forward drives the plant (breakpoints from the double plan).
+    const Generatorf g = s.plan.generator_f;
+    in.value = [g](double t) {
+      Sample<float> f{};
+      g.sample(static_cast<float>(t), f);
+      return static_cast<double>(f.x.voltage);
+    };
+  }
+  if (s.zoh) return sim::zero_order_hold(std::move(in), s.plan.t1, 1.0 / s.plan.rate, s.t_end);
+  return in;
+}
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& err) {
+  Setup s;
+  std::string error;
+  if (!resolve(cmd, s, error)) {
+    err << "flatarm simulate: " << error << "\n";
+    return kExitUsage;
+  }
+  Output sink(out);
+  if (!sink.open_file(cmd.output, "--output", error)) {
+    err << "flatarm simulate: " << error << "\n";
+    return kExitUsage;
+  }
+  const sim::Input input = make_input(s);
+  const sim::Simulation r = sim::simulate(s.plant, input, s.x0, s.plan.t1, s.t_end, s.options);
+  if (!r.ok()) {
+    err << "flatarm simulate: " << sim::describe(r.error->code) << ": " << r.error->message << "\n";
+    return r.error->code == sim::ErrorCode::InvalidParameter || r.error->code == sim::ErrorCode::InvalidInput
+               ? kExitUsage
+               : kExitInternal;
+  }
+
+  std::vector<double> errors(s.feedforward ? r.samples.size() : 0);
+  double worst = 0, worst_t = s.plan.t1;
+  std::vector<double> refs(errors.size());
+  for (std::size_t k = 0; k < errors.size(); ++k) {
+    Sample<double> ref{};
+    sample_plan(s.plan, r.samples[k].t, ref);
+    refs[k] = ref.y[0];
+    errors[k] = r.samples[k].x.theta + r.samples[k].x.alpha - ref.y[0];
+    if (std::fabs(errors[k]) > worst) worst = std::fabs(errors[k]), worst_t = r.samples[k].t;
+  }
+  const bool wrote = write_rows(sink, kSimulateHeader, r.samples.size(), [&](CsvBuffer& csv, std::uint64_t k) {
+    const sim::SimSample& q = r.samples[k];
+    csv.field(q.t);
+    csv.field(q.x.theta);
+    csv.field(q.x.theta_dot);
+    csv.field(q.x.alpha);
+    csv.field(q.x.alpha_dot);
+    csv.field(q.x.theta + q.x.alpha);
+    csv.field(q.input);
+    if (s.feedforward) {
+      csv.field(refs[k]);
+      csv.field(errors[k]);
+      csv.end_row();
+    } else {
+      csv.line(",,");
+    }
+  });
+  if (!wrote || !sink.commit(error)) {
+    err << "flatarm simulate: " << (error.empty() ? std::string("write failed") : error) << "\n";
+    return kExitUsage;
+  }
+
+  const sim::SimSample& last = r.samples.back();
+  err << prefix_lines("flatarm simulate: ", s.plan.info);
+  if (s.feedforward)
+    err << "flatarm simulate: max |error| = " << number(worst) << " rad at t = " << number(worst_t) << " s over "
+        << r.samples.size() << " samples\n";
+  err << "flatarm simulate: final state at t = " << number(last.t) << " s: theta = " << number(last.x.theta)
+      << ", theta_dot = " << number(last.x.theta_dot) << ", alpha = " << number(last.x.alpha)
+      << ", alpha_dot = " << number(last.x.alpha_dot) << ", y = " << number(last.x.theta + last.x.alpha)
+      << ", motor " << sim::describe(last.mode) << "\n";
+  err << "flatarm simulate: CVODE " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evaluations, "
+      << r.stats.pieces << " (re)starts; stick/slip switches " << r.stats.switches << " (" << r.stats.sticks
+      << " stick, " << r.stats.slips << " slip); " << number(r.stats.seconds * 1e3) << " ms\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, Commands& commands) {
+  auto cmd = std::make_shared<SimulateCommand>();
+  CLI::App* sub = app.add_subcommand("simulate", "drive the reference plant (CVODE, stick-slip friction) and write its trajectory as CSV");
+  add_plan_options(*sub, cmd->plan);
+  sub->add_option("--input", cmd->input, "feedforward (the plan's voltage, default) or zero (0 V)")
+      ->type_name("feedforward|zero");
+  sub->add_option("--x0", cmd->x0, "initial plant state [rad, rad/s, rad, rad/s]; default: the plan's state at t1")
+      ->type_name("THETA,THETA_DOT,ALPHA,ALPHA_DOT");
+  sub->add_option("--t-end", cmd->t_end, "end of the simulation [s]; default t2 + hold")->type_name("SECONDS");
+  sub->add_option("--plant-params", cmd->plant.file, "plant parameters (TOML) over the planner's")->type_name("FILE");
+  sub->add_option("--plant-set", cmd->plant.sets, "override one plant parameter (repeatable), after --plant-params")
+      ->type_name("KEY=VALUE");
+  sub->add_option("--rtol", cmd->rtol, "CVODE relative tolerance (default 1e-10)")->type_name("X");
+  sub->add_option("--atol", cmd->atol, "CVODE absolute tolerance on every state (default 1e-12)")->type_name("X");
+  sub->add_option("--method", cmd->method, "CVODE method: adams (default) or bdf")->type_name("adams|bdf");
+  sub->add_option("--tanh-friction", cmd->tanh_velocity,
+                  "replace stick-slip by the smoothed fc tanh(theta_dot/V) (for comparison)")
+      ->type_name("V");
+  sub->add_flag("--zoh", cmd->zoh,
+               "sample the feed-forward at --rate and hold it (as firmware does; implied by --scalar float)");
+  sub->add_option("--output,-o", cmd->output, "write to FILE (atomically) instead of stdout")->type_name("FILE");
+  commands.add(sub, [cmd](std::ostream& out, std::ostream& err) { return run_simulate(*cmd, out, err); });
+}
+
+}  // namespace flatarm::cli

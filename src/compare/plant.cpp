@@ -1,0 +1,74 @@
+#include "plant.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "flatarm/sim/simulate.hpp"
+
+namespace flatarm::compare {
+
+namespace {
+
+sim::PlantState rest_at(const Parameters<double>& p, double y) {
+  // At rest the link equation reads Ks alpha = m g h sin(y).
+  const double alpha = p.m * p.g * p.h * std::sin(y) / p.Ks;
+  return {y - alpha, 0.0, alpha, 0.0};
+}
+
+void append(Trace& tr, const Strategy& s, double t, const sim::PlantState& x, double V) {
+  tr.t.push_back(t);
+  tr.y.push_back(x.theta + x.alpha);
+  tr.y_ref.push_back(s.reference(t));
+  tr.V.push_back(V);
+}
+
+[[noreturn]] void fail(const sim::Simulation& r) {
+  throw std::runtime_error(std::string(sim::describe(r.error->code)) + ": " + r.error->message);
+}
+
+}  // namespace
+
+Trace simulate(const Strategy& s, const Parameters<double>& plant, double y1, double t_end,
+               const RunOptions& opt) {
+  Trace tr;
+  const std::vector<double> times = sim::sample_times(0.0, t_end, 1.0 / opt.dt);
+  sim::PlantState x = rest_at(plant, y1);
+  // Every strategy starts with the net motor torque exactly at fc and growing. flatarm::sim
+  // breaks away at once when the excess grows like t (the flat feed-forward) but, as of this
+  // writing, not when it grows like t^3 (the rigid one: theta'' = 0 at t = 0), and then the
+  // motor would stick for good. The smallest positive rate in the direction of the move
+  // starts it slipping; if the plant's friction is larger than planned, theta' returns to 0
+  // at once and the motor sticks, as it should. The nudge is 1e-300 rad/s: no trace in y.
+  x.theta_dot = s.start_direction() * 1e-300;
+  sim::Input in{sim::InputKind::Voltage, [&s](double t) { return s.feedforward(t); }, s.breakpoints()};
+  if (!s.uses_measurement()) {
+    sim::Options o;
+    o.output_times = times;
+    const sim::Simulation r = sim::simulate(plant, in, x, 0.0, t_end, o);
+    if (!r.ok()) fail(r);
+    for (const sim::SimSample& k : r.samples) append(tr, s, k.t, k.x, k.input);
+    return tr;
+  }
+  // Sampled feedback: the correction is computed from the state at each output time and held
+  // until the next (zero-order hold, as a firmware loop at 1/dt does); the feed-forward runs
+  // continuously on top of it.
+  const std::vector<double> ff_breaks = in.breakpoints;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double t0 = times[k];
+    const double u = s.correction(t0, {x.theta, x.theta_dot});
+    append(tr, s, t0, x, s.feedforward(t0) + u);
+    if (k + 1 >= times.size()) break;
+    const double t1 = times[k + 1];
+    sim::Input piece{sim::InputKind::Voltage, [&s, u](double t) { return s.feedforward(t) + u; }, {}};
+    for (double b : ff_breaks)
+      if (b > t0 && b < t1) piece.breakpoints.push_back(b);
+    sim::Options o;
+    o.output_times = {t1};
+    const sim::Simulation r = sim::simulate(plant, piece, x, t0, t1, o);
+    if (!r.ok()) fail(r);
+    x = r.samples.back().x;
+  }
+  return tr;
+}
+
+}  // namespace flatarm::compare

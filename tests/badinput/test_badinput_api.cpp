@@ -1,0 +1,121 @@
+// Bad input through the library API (float and double): every refusal is the documented
+// status code, names the field where there is one, and leaves the generator as it was.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+#include "flatarm/flatarm.hpp"
+#include "flatarm_test.hpp"
+
+namespace {
+
+using namespace flatarm;
+
+template <class S>
+class BadInputApi : public ::testing::Test {};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(BadInputApi, Scalars);
+
+template <class S>
+Generator<S> planned() {
+  Generator<S> g;
+  EXPECT_TRUE(g.plan_rest_to_rest(Parameters<S>::table1(), S(0), S(0.06), S(0), S(1)).ok());
+  return g;
+}
+
+/// The generator still answers exactly as the paper's move planned before.
+template <class S>
+void expect_unchanged(const Generator<S>& g) {
+  const Generator<S> ref = planned<S>();
+  EXPECT_EQ(std::memcmp(&g.polynomial().coefficients(), &ref.polynomial().coefficients(),
+                        sizeof(ref.polynomial().coefficients())),
+            0);
+  Sample<S> a{}, b{};
+  g.sample(S(0.3), a);
+  ref.sample(S(0.3), b);
+  EXPECT_EQ(a.x.voltage, b.x.voltage);
+}
+
+TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
+  using S = TypeParam;
+  const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
+  struct Bad {
+    Field field;
+    S value;
+    ParamError error;
+  };
+  const Bad bad[] = {
+      {Field::m, S(-0.4), ParamError::NotPositive},  {Field::Ks, S(0), ParamError::NotPositive},
+      {Field::h, inf, ParamError::NotFinite},        {Field::Km, nan, ParamError::NotFinite},
+      {Field::Kg, S(-0.0), ParamError::NotPositive}, {Field::Jh, -inf, ParamError::NotFinite},
+      {Field::JL, S(-1e-30), ParamError::NotPositive}, {Field::Rm, S(0), ParamError::NotPositive},
+      {Field::b, S(-1e-9), ParamError::Negative},    {Field::fc, nan, ParamError::NotFinite},
+      {Field::g, -inf, ParamError::NotFinite},       {Field::eta_g, S(1.0001), ParamError::NotEfficiency},
+      {Field::eta_m, S(0), ParamError::NotEfficiency}, {Field::vmax, S(0), ParamError::NotPositive},
+      {Field::imax, S(-3), ParamError::NotPositive},
+  };
+  for (const auto& c : bad) {
+    SCOPED_TRACE(field_name(c.field));
+    auto p = Parameters<S>::table1();
+    field_ref(p, c.field) = c.value;
+    Generator<S> g = planned<S>();
+    const Status st = g.plan_rest_to_rest(p, S(0), S(0.06), S(0), S(1));
+    EXPECT_EQ(st.result, Result::InvalidParameter);
+    EXPECT_EQ(st.param.field, c.field);
+    EXPECT_EQ(st.param.error, c.error);
+    EXPECT_FALSE(st.ok());
+    expect_unchanged(g);
+  }
+}
+
+TYPED_TEST(BadInputApi, BadTimesAndBoundaries) {
+  using S = TypeParam;
+  const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
+  const auto p = Parameters<S>::table1();
+  struct Bad {
+    const char* what;
+    S y2, t1, t2;
+    Result want;
+  };
+  const Bad bad[] = {
+      {"t1 NaN", S(0.06), nan, S(1), Result::NonFiniteTime},
+      {"t2 inf", S(0.06), S(0), inf, Result::NonFiniteTime},
+      {"t1 -inf", S(0.06), -inf, S(1), Result::NonFiniteTime},
+      {"t2 == t1", S(0.06), S(1), S(1), Result::EmptyInterval},
+      {"t2 < t1", S(0.06), S(2), S(1), Result::EmptyInterval},
+      {"y2 NaN", nan, S(0), S(1), Result::NonFiniteBoundary},
+      {"y2 inf", inf, S(0), S(1), Result::NonFiniteBoundary},
+      {"t2 - t1 overflows", S(0.06), -std::numeric_limits<S>::max(), std::numeric_limits<S>::max(),
+       Result::EmptyInterval},
+  };
+  for (const auto& c : bad) {
+    SCOPED_TRACE(c.what);
+    Generator<S> g = planned<S>();
+    EXPECT_EQ(g.plan_rest_to_rest(p, S(0), c.y2, c.t1, c.t2).result, c.want);
+    expect_unchanged(g);
+  }
+}
+
+TYPED_TEST(BadInputApi, DerivativeThatOverflowsAfterScalingIsRefused) {
+  using S = TypeParam;
+  // y'''' = 1e30 (float) / 1e300 (double) over a long move: T^4 y'''' is not representable.
+  typename Generator<S>::Boundary from{}, to{};
+  from[4] = std::is_same_v<S, float> ? S(1e30) : S(1e300);
+  Generator<S> g = planned<S>();
+  EXPECT_EQ(g.plan(Parameters<S>::table1(), from, to, S(0), S(1e3)).result, Result::NonFiniteBoundary);
+  expect_unchanged(g);
+}
+
+TYPED_TEST(BadInputApi, NonFiniteSampleTimeIsFlagged) {
+  using S = TypeParam;
+  const Generator<S> g = planned<S>();
+  Sample<S> s{};
+  EXPECT_EQ(g.sample(std::numeric_limits<S>::quiet_NaN(), s), Phase::InvalidTime);
+  EXPECT_EQ(s.phase, Phase::InvalidTime);
+  EXPECT_EQ(s.y, g.polynomial().start_jet());
+  EXPECT_EQ(g.sample(-std::numeric_limits<S>::infinity(), s), Phase::InvalidTime);
+}
+
+}  // namespace
