@@ -9,3 +9,10 @@
 #include "flatarm/model.hpp"
 #include "flatarm/inverse.hpp"
 #include "flatarm/generator.hpp"
+// Beyond the paper: limit-aware minimum-time planning, replanning, via-point sequences, and
+// batch evaluation into caller-owned Eigen arrays.
+#include "flatarm/limits.hpp"
+#include "flatarm/min_time.hpp"
+#include "flatarm/replan.hpp"
+#include "flatarm/sequence.hpp"
+#include "flatarm/batch.hpp"

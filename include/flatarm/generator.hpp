@@ -40,10 +40,9 @@ class Generator {
               Scalar t2) noexcept {
     const ParamCheck check = validate(params);
     if (!check.ok()) return {Result::InvalidParameter, check};
-    Polynomial poly = polynomial_;
-    const Result r = poly.build(from, to, t1, t2);
+    // build() leaves the polynomial unchanged on failure, so no copy is needed here.
+    const Result r = polynomial_.build(from, to, t1, t2);
     if (r != Result::Ok) return {r, {}};
-    polynomial_ = poly;
     model_ = Model<Scalar>::from(params);
     return {};
   }

@@ -113,8 +113,8 @@ constexpr Scalar& field_ref(Parameters<Scalar>& p, Field f) noexcept {
 
 template <class Scalar>
 constexpr Scalar field_value(const Parameters<Scalar>& p, Field f) noexcept {
-  Parameters<Scalar> copy = p;
-  return field_ref(copy, f);
+  // const_cast only to share field_ref's switch; nothing is written.
+  return field_ref(const_cast<Parameters<Scalar>&>(p), f);
 }
 
 /// Why a parameter is invalid.

@@ -105,23 +105,50 @@ constexpr Matrix<N> hermite_inverse() noexcept {
 template <int N>
 inline constexpr Matrix<N> kHermiteInverse = hermite_inverse<N>();
 
+/// The planning constants of order N as Scalar tables, built at compile time, so that planning
+/// in float never touches double (on a Cortex-M4F double is software).
+template <class Scalar, int N>
+struct PlanConstants {
+  static constexpr int kDegree = 2 * N + 1;
+  Scalar inv_factorial[N + 1];               ///< 1/r!
+  Scalar falling_low[N + 1][N + 1];          ///< [r][k] = k!/(k-r)! for k <= N
+  Scalar hermite_inverse[N + 1][N + 1];      ///< kHermiteInverse<N> in Scalar
+  Scalar derivative[kJetOrder + 1][kDegree + 1];  ///< [r][k] = (k+r)!/k!: factor of c_{k+r} in y^(r)
+
+  static constexpr PlanConstants make() noexcept {
+    PlanConstants pc{};
+    for (int r = 0; r <= N; ++r) {
+      pc.inv_factorial[r] = Scalar(1.0 / factorial(r));
+      for (int k = 0; k <= N; ++k) pc.falling_low[r][k] = Scalar(falling(k, r));
+      for (int j = 0; j <= N; ++j) pc.hermite_inverse[r][j] = Scalar(kHermiteInverse<N>.a[r][j]);
+    }
+    for (int r = 0; r <= kJetOrder; ++r)
+      for (int k = 0; k <= kDegree; ++k) pc.derivative[r][k] = k + r <= kDegree ? Scalar(falling(k + r, r)) : Scalar(0);
+    return pc;
+  }
+};
+
+template <class Scalar, int N>
+inline constexpr PlanConstants<Scalar, N> kPlanConstants = PlanConstants<Scalar, N>::make();
+
 /// Coefficients c_0..c_{2N+1} of p(delta) = sum c_k delta^k with p^(r)(0) = lo[r] and
 /// p^(r)(1) = hi[r] for r = 0..N (derivatives with respect to delta).
 /// @see Eq. (14) for the lower half, Eq. (15) for the upper half.
 template <class Scalar, int N>
 constexpr std::array<Scalar, 2 * N + 2> hermite_coefficients(const std::array<Scalar, N + 1>& lo,
                                                            const std::array<Scalar, N + 1>& hi) noexcept {
+  constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
   std::array<Scalar, 2 * N + 2> c{};
-  for (int r = 0; r <= N; ++r) c[r] = lo[r] / Scalar(factorial(r));
+  for (int r = 0; r <= N; ++r) c[r] = lo[r] * pc.inv_factorial[r];
   std::array<Scalar, N + 1> rhs{};
   for (int r = 0; r <= N; ++r) {
     Scalar known = Scalar(0);
-    for (int k = r; k <= N; ++k) known += Scalar(falling(k, r)) * c[k];
+    for (int k = r; k <= N; ++k) known += pc.falling_low[r][k] * c[k];
     rhs[r] = hi[r] - known;
   }
   for (int j = 0; j <= N; ++j) {
     Scalar s = Scalar(0);
-    for (int r = 0; r <= N; ++r) s += Scalar(kHermiteInverse<N>.a[j][r]) * rhs[r];
+    for (int r = 0; r <= N; ++r) s += pc.hermite_inverse[j][r] * rhs[r];
     c[N + 1 + j] = s;
   }
   return c;
@@ -182,16 +209,18 @@ class BoundaryPolynomial {
 
     Tables fwd{}, bwd{};
     Scalar inv_Tr = Scalar(1);
+    Scalar probe = Scalar(0);  // v * 0 is 0 for finite v and NaN for inf or NaN: one check for all
     for (int r = 0; r <= kJetOrder; ++r) {
       const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
       for (int k = 0; k + r <= kDegree; ++k) {
-        const Scalar f = Scalar(detail::falling(k + r, r)) * inv_Tr;
+        const Scalar f = detail::kPlanConstants<Scalar, N>.derivative[r][k] * inv_Tr;
         fwd[r][k] = c[k + r] * f;
         bwd[r][k] = sign * e[k + r] * f;
-        if (!std::isfinite(fwd[r][k]) || !std::isfinite(bwd[r][k])) return Result::NonFiniteBoundary;
+        probe += (fwd[r][k] + bwd[r][k]) * Scalar(0);
       }
       inv_Tr *= inv_T;
     }
+    if (!std::isfinite(probe)) return Result::NonFiniteBoundary;
     coefficients_ = c;
     fwd_ = fwd;
     bwd_ = bwd;
@@ -252,36 +281,47 @@ class BoundaryPolynomial {
   /// One chain per derivative r (a table row of kDegree + 1 - r terms), unrolled at compile time.
   template <int r>
   static void jet_from(const Tables& tab, Scalar x, Jet<Scalar>& out) noexcept {
-    if constexpr (r <= kJetOrder) {
-      constexpr int terms = kDegree + 1 - r;
-      if constexpr (terms > 0)
-        out[r] = estrin<terms>(tab[r].data(), x);
-      else
-        out[r] = Scalar(0);
-      jet_from<r + 1>(tab, x, out);
+    if constexpr (r == 0) {
+      const Scalar x2 = x * x, x4 = x2 * x2;
+      const Scalar powers[4] = {x, x2, x4, x4 * x4};  // x^(2^i)
+      jet_rows<0>(tab, powers, out);
     }
   }
 
-  /// sum_{k<n} a[k] x^k by Estrin's scheme: neighbouring terms paired with x, the pairs paired
-  /// with x^2, then x^4...: about log2(n) dependent multiply-adds instead of Horner's n - 1,
-  /// and that chain is what a sample waits for before its sin and cos. Round-off is of the
-  /// same order as Horner's on [0, 1/2], where both halves of the move are evaluated.
-  template <int n>
-  static Scalar estrin(const Scalar* a, Scalar x) noexcept {
-    // Fully unrolled so that b stays in registers (GCC and Clang both read this pragma).
-    Scalar b[(n + 1) / 2];
-#pragma GCC unroll 16
-    for (int i = 0; i < n / 2; ++i) b[i] = a[2 * i] + a[2 * i + 1] * x;
-    if (n % 2 != 0) b[n / 2] = a[n - 1];
-    Scalar p = x * x;
-#pragma GCC unroll 8
-    for (int m = (n + 1) / 2; m > 1; m = (m + 1) / 2) {
-#pragma GCC unroll 16
-      for (int i = 0; i < m / 2; ++i) b[i] = b[2 * i] + b[2 * i + 1] * p;
-      if (m % 2 != 0) b[m / 2] = b[m - 1];
-      p = p * p;
+  template <int r>
+  static void jet_rows(const Tables& tab, const Scalar (&xp)[4], Jet<Scalar>& out) noexcept {
+    if constexpr (r <= kJetOrder) {
+      constexpr int terms = kDegree + 1 - r;
+      if constexpr (terms > 0)
+        out[r] = estrin<terms>(tab[r].data(), xp);
+      else
+        out[r] = Scalar(0);
+      jet_rows<r + 1>(tab, xp, out);
     }
-    return b[0];
+  }
+
+  /// Largest power of two below n (n >= 2), and its log2.
+  static constexpr int split(int n) noexcept {
+    int m = 1;
+    while (2 * m < n) m *= 2;
+    return m;
+  }
+  static constexpr int log2(int m) noexcept { return m <= 1 ? 0 : 1 + log2(m / 2); }
+
+  /// sum_{k<n} a[k] x^k by Estrin's scheme: the lower half plus x^m times the upper half,
+  /// recursively (xp[i] = x^(2^i)): about log2(n) dependent multiply-adds instead of Horner's
+  /// n - 1, and that chain is what a sample waits for before its sin and cos. Round-off is of
+  /// the same order as Horner's on [0, 1/2], where both halves of the move are evaluated.
+  /// Recursion on the compile-time n unrolls it completely, so everything stays in registers.
+  template <int n>
+  static Scalar estrin(const Scalar* a, const Scalar (&xp)[4]) noexcept {
+    static_assert(n >= 1 && n <= 16, "x^(2^i) is kept for i < 4");
+    if constexpr (n == 1) {
+      return a[0];
+    } else {
+      constexpr int m = split(n);
+      return estrin<m>(a, xp) + xp[log2(m)] * estrin<n - m>(a + m, xp);
+    }
   }
 
   Coefficients coefficients_{};

@@ -77,7 +77,7 @@ bool plant_parameters(const SimulateCommand& cmd, const Plan& plan, Parameters<d
   }
   for (const std::string& s : cmd.plant.sets)
     if (!apply_set(s, p, error)) {
-      error = "--plant-set: " + error;
+      error.insert(0, "--plant-set: ");
       return false;
     }
   if (std::string why = check_parameters(p); !why.empty()) {

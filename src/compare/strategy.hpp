@@ -25,9 +25,9 @@ const char* strategy_name(StrategyKind k);
 /// A rest-to-rest move of the flat output from y1 to y2 starting at t = 0.
 struct Move {
   std::string name;
-  double y1;
-  double y2;
-  double duration;
+  double y1{};
+  double y2{};
+  double duration{};
 };
 
 /// PD on the motor angle: V = V_ff + kp (theta* - theta) + kd (theta*' - theta').

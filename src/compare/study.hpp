@@ -22,7 +22,7 @@ struct Mismatch {
 std::string mismatch_label(const Mismatch& m);  ///< "exact" or e.g. "Ks-20%"
 
 struct Case {
-  StrategyKind strategy;
+  StrategyKind strategy{};
   Move move;
   Mismatch mismatch;
 };

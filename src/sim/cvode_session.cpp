@@ -12,7 +12,10 @@ CvodeSession::~CvodeSession() {
   if (ctx_) SUNContext_Free(&ctx_);
 }
 
-void CvodeSession::on_error(int code, const char* module, const char* function, char* msg, void* self) {
+// SUNDIALS fixes this signature, msg included.
+void CvodeSession::on_error(int code, const char* module, const char* function,
+                            char* msg,  // NOLINT(readability-non-const-parameter)
+                            void* self) {
   if (code > 0) return;  // warnings (e.g. t + h == t) are not failures
   auto* s = static_cast<CvodeSession*>(self);
   s->cvode_text_ = std::string(module ? module : "CVODE") + " " + (function ? function : "") + ": " +
