@@ -1,5 +1,7 @@
 #include "cvode_session.hpp"
 
+#include <cstdlib>
+#include <memory>
 #include <string>
 
 namespace flatarm::sim::detail {
@@ -25,7 +27,9 @@ void CvodeSession::on_error(int code, const char* module, const char* function,
 bool CvodeSession::check(int flag, const char* call) {
   if (flag >= 0) return true;
   flag_ = flag;
-  message_ = std::string(call) + " failed (" + CVodeGetReturnFlagName(flag) + ")";
+  // CVodeGetReturnFlagName returns a malloc'ed string that the caller frees.
+  const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag), &std::free);
+  message_ = std::string(call) + " failed (" + (name ? name.get() : "unknown flag") + ")";
   if (!cvode_text_.empty()) message_ += ": " + cvode_text_;
   return false;
 }
