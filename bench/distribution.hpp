@@ -33,8 +33,8 @@ inline double triangle_cdf(double u) {
 
 /// Quantile p of the histogram (sorted distinct values, counts), each count spread over the
 /// triangular kernel of half-width q; q = 0 gives the nearest-rank quantile.
-inline double smoothed_quantile(const std::vector<std::pair<double, std::size_t>>& hist, std::size_t n, double q,
-                                double p) {
+inline double smoothed_quantile(const std::vector<std::pair<double, std::size_t>>& hist, std::size_t n,
+                                double q, double p) {
   const double target = p * static_cast<double>(n);
   if (q <= 0) {
     double seen = 0;

@@ -22,7 +22,8 @@ struct FloorKernel {
   static FloorKernel from(const std::array<Scalar, kDegree + 1>& c) {
     FloorKernel f;
     for (int r = 0; r <= kJetOrder; ++r)
-      for (int k = 0; k + r <= kDegree; ++k) f.tab[r][k] = c[k + r] * Scalar(flatarm::detail::falling(k + r, r));
+      for (int k = 0; k + r <= kDegree; ++k)
+        f.tab[r][k] = c[k + r] * Scalar(flatarm::detail::falling(k + r, r));
     return f;
   }
 

@@ -33,13 +33,13 @@ struct Options {
 };
 
 struct Sizes {
-  int grid;         // distinct times over the move
-  int passes;       // timed passes over them
-  int plans;        // timed plan() calls
-  int batch;        // samples per batch
-  int batch_reps;   // timed batches
-  int sim_reps;     // simulator runs (best taken)
-  int calibrate_ms; // TSC calibration time
+  int grid;          // distinct times over the move
+  int passes;        // timed passes over them
+  int plans;         // timed plan() calls
+  int batch;         // samples per batch
+  int batch_reps;    // timed batches
+  int sim_reps;      // simulator runs (best taken)
+  int calibrate_ms;  // TSC calibration time
 };
 
 Sizes sizes(bool quick) {
@@ -145,7 +145,8 @@ struct BatchResult {
 template <class S>
 BatchResult batch_throughput(const Generator<S>& gen, const Sizes& z) {
   using Clock = std::chrono::steady_clock;
-  const Eigen::Array<S, Eigen::Dynamic, 1> t = Eigen::Array<S, Eigen::Dynamic, 1>::LinSpaced(z.batch, S(0), S(1));
+  const Eigen::Array<S, Eigen::Dynamic, 1> t =
+      Eigen::Array<S, Eigen::Dynamic, 1>::LinSpaced(z.batch, S(0), S(1));
   flatarm::BatchTable<S> table(z.batch, flatarm::kBatchColumns);
   auto per_sample = [&](auto&& run) {
     std::vector<double> ns;
@@ -166,8 +167,8 @@ BatchResult batch_throughput(const Generator<S>& gen, const Sizes& z) {
     for (Eigen::Index i = 0; i < t.size(); ++i) {
       gen.sample(t[i], s);
       for (int r = 0; r < 5; ++r) table(i, r) = s.y[static_cast<std::size_t>(r)];
-      const S x[] = {s.x.theta,      s.x.theta_dot,  s.x.alpha,  s.x.alpha_dot, s.x.theta_ddot,
-                     s.x.alpha_ddot, s.x.torque, s.x.current, s.x.voltage};
+      const S x[] = {s.x.theta,      s.x.theta_dot, s.x.alpha,   s.x.alpha_dot, s.x.theta_ddot,
+                     s.x.alpha_ddot, s.x.torque,    s.x.current, s.x.voltage};
       for (int c = 0; c < 9; ++c) table(i, 5 + c) = x[c];
     }
   });
@@ -175,8 +176,8 @@ BatchResult batch_throughput(const Generator<S>& gen, const Sizes& z) {
 }
 
 void print_row(const char* name, const fb::Distribution& d) {
-  std::printf("  %-28s %8.1f %8.1f %8.1f %8.1f %10.1f   (n = %zu)\n", name, d.min, d.median, d.p99, d.p999, d.max,
-              d.count);
+  std::printf("  %-28s %8.1f %8.1f %8.1f %8.1f %10.1f   (n = %zu)\n", name, d.min, d.median, d.p99, d.p999,
+              d.max, d.count);
 }
 
 int usage(const char* argv0) {
@@ -227,8 +228,8 @@ int main(int argc, char** argv) {
   const std::string cpu = cpu_model();
   std::printf("flatarm_bench%s: %s, %s, flags \"%s\"\n", opt.quick ? " --quick" : "", cpu.c_str(),
               FLATARM_BENCH_COMPILER, FLATARM_BENCH_FLAGS);
-  std::printf("timer %s: step %.1f ns (quantiles dequantised), overhead %.1f ns subtracted\n", fb::tick_source(),
-              res_ns, ovh_ns);
+  std::printf("timer %s: step %.1f ns (quantiles dequantised), overhead %.1f ns subtracted\n",
+              fb::tick_source(), res_ns, ovh_ns);
   std::printf("\n  latency [ns]                      min   median      p99    p99.9        max\n");
   print_row("sample, double", sd);
   print_row("sample, float", sf);
@@ -236,13 +237,16 @@ int main(int argc, char** argv) {
   print_row("floor, float", ff);
   print_row("plan, arbitrary BCs, double", pl.plan);
   print_row("  of which polynomial build", pl.build);
-  std::printf("\n  sample / floor (medians): double %.2f, float %.2f\n", sd.median / fd.median, sf.median / ff.median);
-  std::printf("\n  throughput [ns/sample]          batch  per-sample loop  speed-up   (%d samples)\n", z.batch);
+  std::printf("\n  sample / floor (medians): double %.2f, float %.2f\n", sd.median / fd.median,
+              sf.median / ff.median);
+  std::printf("\n  throughput [ns/sample]          batch  per-sample loop  speed-up   (%d samples)\n",
+              z.batch);
   std::printf("  %-28s %8.2f %16.2f %9.2f\n", "double", bd.batch_ns, bd.loop_ns, bd.loop_ns / bd.batch_ns);
   std::printf("  %-28s %8.2f %16.2f %9.2f\n", "float", bf.batch_ns, bf.loop_ns, bf.loop_ns / bf.batch_ns);
   if (sim.available)
-    std::printf("\n  simulator: paper's move + 1 s hold on the CVODE plant: %.2f ms, %ld steps (best of %d)\n",
-                sim.ms, sim.steps, z.sim_reps);
+    std::printf(
+        "\n  simulator: paper's move + 1 s hold on the CVODE plant: %.2f ms, %ld steps (best of %d)\n",
+        sim.ms, sim.steps, z.sim_reps);
   else
     std::printf("\n  simulator: not measured (%s)\n", sim.why.c_str());
 

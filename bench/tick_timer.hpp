@@ -40,8 +40,7 @@ inline double ns_per_tick(int ms) noexcept {
   using clock = std::chrono::steady_clock;
   const auto c0 = clock::now();
   const std::uint64_t t0 = ticks();
-  while (clock::now() - c0 < std::chrono::milliseconds(ms)) {
-  }
+  while (clock::now() - c0 < std::chrono::milliseconds(ms)) {}
   const std::uint64_t t1 = ticks();
   const auto c1 = clock::now();
   return std::chrono::duration<double, std::nano>(c1 - c0).count() / static_cast<double>(t1 - t0);

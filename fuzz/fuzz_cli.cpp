@@ -53,8 +53,9 @@ class CountingBuf : public std::streambuf {
 
 bool unsafe(const std::string& a) {
   if (a.find('/') != std::string::npos) return true;
-  if (a.rfind("--o", 0) == 0) return true;                                       // --output, --o...
-  if (a.size() >= 2 && a[0] == '-' && a[1] != '-' && a.find('o') != std::string::npos) return true;  // -o, -xo
+  if (a.rfind("--o", 0) == 0) return true;  // --output, --o...
+  if (a.size() >= 2 && a[0] == '-' && a[1] != '-' && a.find('o') != std::string::npos)
+    return true;  // -o, -xo
   return false;
 }
 

@@ -64,7 +64,8 @@ void fuzz_generator(Bytes& in) {
   using flatarm::Result;
   auto p = flatarm::Parameters<S>::table1();
   for (const auto& info : flatarm::kFields)
-    if (in.byte() % 4 == 0) flatarm::field_ref(p, info.field) = S(in.number(double(flatarm::field_value(p, info.field))));
+    if (in.byte() % 4 == 0)
+      flatarm::field_ref(p, info.field) = S(in.number(double(flatarm::field_value(p, info.field))));
   typename Gen::Boundary from{}, to{};
   from[0] = S(in.number(0.1));
   to[0] = S(in.number(1.0));
@@ -87,7 +88,8 @@ void fuzz_generator(Bytes& in) {
   for (std::size_t r = 0; r < from.size(); ++r)
     finite_from = finite_from && std::isfinite(from[r]) && std::isfinite(to[r]);
   if (!check.ok()) {
-    if (st.result != Result::InvalidParameter || st.param.field != check.field || st.param.error != check.error)
+    if (st.result != Result::InvalidParameter || st.param.field != check.field ||
+        st.param.error != check.error)
       fail("invalid parameters not reported as InvalidParameter naming the first bad field");
   } else if (!std::isfinite(t1) || !std::isfinite(t2)) {
     if (st.result != Result::NonFiniteTime) fail("non-finite time not reported as NonFiniteTime");
@@ -106,12 +108,14 @@ void fuzz_generator(Bytes& in) {
         !same_bits(gen.polynomial().start_jet(), before.polynomial().start_jet()) ||
         !same_bits(gen.polynomial().end_jet(), before.polynomial().end_jet()) ||
         !same_bits(gen.polynomial().t1(), before.polynomial().t1()) ||
-        !same_bits(gen.polynomial().t2(), before.polynomial().t2()) || !same_bits(gen.model(), before.model()))
+        !same_bits(gen.polynomial().t2(), before.polynomial().t2()) ||
+        !same_bits(gen.model(), before.model()))
       fail("a failed plan changed the generator");
     if (sane(p, from, to, t1, t2) && check.ok()) fail("a sane move failed to plan");
     return;
   }
-  if (!same_bits(gen.polynomial().t1(), t1) || !same_bits(gen.polynomial().t2(), t2)) fail("t1/t2 not stored");
+  if (!same_bits(gen.polynomial().t1(), t1) || !same_bits(gen.polynomial().t2(), t2))
+    fail("t1/t2 not stored");
 
   const bool in_domain = sane(p, from, to, t1, t2);
   flatarm::Sample<S> s{};
@@ -128,8 +132,15 @@ void fuzz_generator(Bytes& in) {
         fail("the boundary jets are not met");
     }
   }
-  const S probes[] = {t1, t2, S(t1 + (t2 - t1) / S(2)), S(t1 - S(1)), S(t2 + S(1)), S(in.number(1.0)),
-                      S(in.number(1.0)), std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity()};
+  const S probes[] = {t1,
+                      t2,
+                      S(t1 + (t2 - t1) / S(2)),
+                      S(t1 - S(1)),
+                      S(t2 + S(1)),
+                      S(in.number(1.0)),
+                      S(in.number(1.0)),
+                      std::numeric_limits<S>::quiet_NaN(),
+                      std::numeric_limits<S>::infinity()};
   for (const S t : probes) {
     const Phase ph = gen.sample(t, s);
     const Phase want = !std::isfinite(t) ? Phase::InvalidTime
@@ -140,7 +151,8 @@ void fuzz_generator(Bytes& in) {
     if (!same_bits(s.t, t)) fail("sample time not stored");
     if (ph == Phase::Before && !same_jet(s.y, gen.polynomial().start_jet())) fail("start jet not held");
     if (ph == Phase::After && !same_jet(s.y, gen.polynomial().end_jet())) fail("end jet not held");
-    if (in_domain && ph != Phase::InvalidTime && !finite_sample(s)) fail("non-finite output in the sane domain");
+    if (in_domain && ph != Phase::InvalidTime && !finite_sample(s))
+      fail("non-finite output in the sane domain");
   }
 }
 

@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   bool ok = false;
   if (data[0] % 4 == 0) {
     ok = flatarm::cli::apply_set(text, p, error);
-    if (ok && !std::isfinite(flatarm::field_value(p, flatarm::field_from_name(text.substr(0, text.find('='))))))
+    if (ok &&
+        !std::isfinite(flatarm::field_value(p, flatarm::field_from_name(text.substr(0, text.find('='))))))
       fail("--set accepted a non-finite value");
   } else {
     ok = flatarm::cli::load_toml(text, "fuzz.toml", p, error);

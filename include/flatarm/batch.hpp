@@ -79,7 +79,8 @@ struct NoDeduce {
 template <class Scalar, int N, class TimeDerived>
 Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayBase<TimeDerived>& t,
                             typename detail::NoDeduce<BatchRef<Scalar>>::type out) noexcept {
-  static_assert(std::is_same<typename TimeDerived::Scalar, Scalar>::value, "times must be of the generator's Scalar");
+  static_assert(std::is_same<typename TimeDerived::Scalar, Scalar>::value,
+                "times must be of the generator's Scalar");
   constexpr int B = detail::kBatchBlock<Scalar>;
   using Block = Eigen::Array<Scalar, B, 1>;
   using Poly = BoundaryPolynomial<Scalar, N>;

@@ -29,17 +29,16 @@ struct Parameters {
   Scalar g{Scalar(-9.81)};     ///< gravity [m/s^2], sign as printed in Table 1
   Scalar eta_g{Scalar(1)};     ///< gearbox efficiency (0, 1]; 1 keeps the paper's numbers
   Scalar eta_m{Scalar(1)};     ///< motor efficiency (0, 1]; 1 keeps the paper's numbers
-  Scalar vmax{Scalar(15)};     ///< amplifier voltage limit [V] (Quanser UPM-1503); used by limit-aware planning
-  Scalar imax{Scalar(3)};      ///< amplifier current limit [A] (Quanser UPM-1503); used by limit-aware planning
+  Scalar vmax{Scalar(15)};  ///< amplifier voltage limit [V] (Quanser UPM-1503); used by limit-aware planning
+  Scalar imax{Scalar(3)};   ///< amplifier current limit [A] (Quanser UPM-1503); used by limit-aware planning
 
   /// The paper's Table 1.
   static constexpr Parameters table1() noexcept { return Parameters{}; }
 
   template <class Other>
   constexpr Parameters<Other> cast() const noexcept {
-    return {Other(m),  Other(Ks), Other(h), Other(Km), Other(Kg), Other(Jh),    Other(JL),
-            Other(Rm), Other(b),  Other(fc), Other(g), Other(eta_g), Other(eta_m),
-            Other(vmax), Other(imax)};
+    return {Other(m), Other(Ks), Other(h), Other(Km),    Other(Kg),    Other(Jh),   Other(JL),  Other(Rm),
+            Other(b), Other(fc), Other(g), Other(eta_g), Other(eta_m), Other(vmax), Other(imax)};
   }
 };
 

@@ -110,9 +110,9 @@ inline constexpr Matrix<N> kHermiteInverse = hermite_inverse<N>();
 template <class Scalar, int N>
 struct PlanConstants {
   static constexpr int kDegree = 2 * N + 1;
-  Scalar inv_factorial[N + 1];               ///< 1/r!
-  Scalar falling_low[N + 1][N + 1];          ///< [r][k] = k!/(k-r)! for k <= N
-  Scalar hermite_inverse[N + 1][N + 1];      ///< kHermiteInverse<N> in Scalar
+  Scalar inv_factorial[N + 1];                    ///< 1/r!
+  Scalar falling_low[N + 1][N + 1];               ///< [r][k] = k!/(k-r)! for k <= N
+  Scalar hermite_inverse[N + 1][N + 1];           ///< kHermiteInverse<N> in Scalar
   Scalar derivative[kJetOrder + 1][kDegree + 1];  ///< [r][k] = (k+r)!/k!: factor of c_{k+r} in y^(r)
 
   static constexpr PlanConstants make() noexcept {
@@ -123,7 +123,8 @@ struct PlanConstants {
       for (int j = 0; j <= N; ++j) pc.hermite_inverse[r][j] = Scalar(kHermiteInverse<N>.a[r][j]);
     }
     for (int r = 0; r <= kJetOrder; ++r)
-      for (int k = 0; k <= kDegree; ++k) pc.derivative[r][k] = k + r <= kDegree ? Scalar(falling(k + r, r)) : Scalar(0);
+      for (int k = 0; k <= kDegree; ++k)
+        pc.derivative[r][k] = k + r <= kDegree ? Scalar(falling(k + r, r)) : Scalar(0);
     return pc;
   }
 };
@@ -136,7 +137,7 @@ inline constexpr PlanConstants<Scalar, N> kPlanConstants = PlanConstants<Scalar,
 /// @see Eq. (14) for the lower half, Eq. (15) for the upper half.
 template <class Scalar, int N>
 constexpr std::array<Scalar, 2 * N + 2> hermite_coefficients(const std::array<Scalar, N + 1>& lo,
-                                                           const std::array<Scalar, N + 1>& hi) noexcept {
+                                                             const std::array<Scalar, N + 1>& hi) noexcept {
   constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
   std::array<Scalar, 2 * N + 2> c{};
   for (int r = 0; r <= N; ++r) c[r] = lo[r] * pc.inv_factorial[r];

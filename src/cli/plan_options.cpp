@@ -22,8 +22,7 @@ bool parse_option(const char* option, const std::string& text, double& out, std:
 }
 
 /// "Y[,Y1,...,YN]" into a boundary jet; missing derivatives are 0.
-bool parse_jet(const char* option, const std::string& text, Generatord::Boundary& out,
-               std::string& error) {
+bool parse_jet(const char* option, const std::string& text, Generatord::Boundary& out, std::string& error) {
   Generatord::Boundary jet{};
   std::size_t count = 0;
   std::string_view rest = text;

@@ -27,16 +27,16 @@ enum class ScalarType { Double, Float };
 /// The plan options as typed on the command line (text; parsed by resolve_plan).
 /// Defaults are the documented ones; empty means "not given".
 struct PlanOptions {
-  std::string from{"0"};      ///< --from Y[,Y1,Y2,Y3,Y4]; missing derivatives are 0
-  std::string to;             ///< --to Y[,...] (required)
-  std::string t1{"0"};        ///< --t1 [s]
-  std::string t2;             ///< --t2 [s], or
-  std::string duration;       ///< --duration [s]: exactly one of the two
-  std::string rate{"1000"};   ///< --rate [Hz]
-  std::string hold{"0"};      ///< --hold [s]: samples continue to t2 + hold
+  std::string from{"0"};         ///< --from Y[,Y1,Y2,Y3,Y4]; missing derivatives are 0
+  std::string to;                ///< --to Y[,...] (required)
+  std::string t1{"0"};           ///< --t1 [s]
+  std::string t2;                ///< --t2 [s], or
+  std::string duration;          ///< --duration [s]: exactly one of the two
+  std::string rate{"1000"};      ///< --rate [Hz]
+  std::string hold{"0"};         ///< --hold [s]: samples continue to t2 + hold
   std::string scalar{"double"};  ///< --scalar double|float
-  ParamSource params;         ///< --params FILE, --set KEY=VALUE
-  LimitOptions limits;        ///< --min-time, --vmax, ..., --via, --waypoints (limit_options.hpp)
+  ParamSource params;            ///< --params FILE, --set KEY=VALUE
+  LimitOptions limits;           ///< --min-time, --vmax, ..., --via, --waypoints (limit_options.hpp)
 };
 
 /// Binds every plan option to `o`.

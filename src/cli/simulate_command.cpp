@@ -51,7 +51,8 @@ bool parse_x0(const std::string& text, sim::PlantState& x, std::string& error) {
   while (true) {
     const std::size_t comma = text.find(',', start);
     double value = 0;
-    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (!parse_finite(part, value)) {
       error = "--x0: '" + part + "' is not a finite number (expected THETA,THETA_DOT,ALPHA,ALPHA_DOT)";
       return false;
@@ -69,7 +70,8 @@ bool parse_x0(const std::string& text, sim::PlantState& x, std::string& error) {
 }
 
 /// The plant: the planner's parameters, then --plant-params, then each --plant-set.
-bool plant_parameters(const SimulateCommand& cmd, const Plan& plan, Parameters<double>& p, std::string& error) {
+bool plant_parameters(const SimulateCommand& cmd, const Plan& plan, Parameters<double>& p,
+                      std::string& error) {
   p = plan.params;
   if (!cmd.plant.file.empty() && !load_toml_file(cmd.plant.file, p, error)) {
     error = "--plant-params: " + error;
@@ -203,23 +205,24 @@ int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& er
     errors[k] = r.samples[k].x.theta + r.samples[k].x.alpha - ref.y[0];
     if (std::fabs(errors[k]) > worst) worst = std::fabs(errors[k]), worst_t = r.samples[k].t;
   }
-  const bool wrote = write_rows(sink, kSimulateHeader, r.samples.size(), [&](CsvBuffer& csv, std::uint64_t k) {
-    const sim::SimSample& q = r.samples[k];
-    csv.field(q.t);
-    csv.field(q.x.theta);
-    csv.field(q.x.theta_dot);
-    csv.field(q.x.alpha);
-    csv.field(q.x.alpha_dot);
-    csv.field(q.x.theta + q.x.alpha);
-    csv.field(q.input);
-    if (s.feedforward) {
-      csv.field(refs[k]);
-      csv.field(errors[k]);
-      csv.end_row();
-    } else {
-      csv.line(",,");
-    }
-  });
+  const bool wrote =
+      write_rows(sink, kSimulateHeader, r.samples.size(), [&](CsvBuffer& csv, std::uint64_t k) {
+        const sim::SimSample& q = r.samples[k];
+        csv.field(q.t);
+        csv.field(q.x.theta);
+        csv.field(q.x.theta_dot);
+        csv.field(q.x.alpha);
+        csv.field(q.x.alpha_dot);
+        csv.field(q.x.theta + q.x.alpha);
+        csv.field(q.input);
+        if (s.feedforward) {
+          csv.field(refs[k]);
+          csv.field(errors[k]);
+          csv.end_row();
+        } else {
+          csv.line(",,");
+        }
+      });
   if (!wrote || !sink.commit(error)) {
     err << "flatarm simulate: " << (error.empty() ? std::string("write failed") : error) << "\n";
     return kExitUsage;
@@ -228,15 +231,16 @@ int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& er
   const sim::SimSample& last = r.samples.back();
   err << prefix_lines("flatarm simulate: ", s.plan.info);
   if (s.feedforward)
-    err << "flatarm simulate: max |error| = " << number(worst) << " rad at t = " << number(worst_t) << " s over "
-        << r.samples.size() << " samples\n";
+    err << "flatarm simulate: max |error| = " << number(worst) << " rad at t = " << number(worst_t)
+        << " s over " << r.samples.size() << " samples\n";
   err << "flatarm simulate: final state at t = " << number(last.t) << " s: theta = " << number(last.x.theta)
       << ", theta_dot = " << number(last.x.theta_dot) << ", alpha = " << number(last.x.alpha)
       << ", alpha_dot = " << number(last.x.alpha_dot) << ", y = " << number(last.x.theta + last.x.alpha)
       << ", motor " << sim::describe(last.mode) << "\n";
-  err << "flatarm simulate: CVODE " << r.stats.steps << " steps, " << r.stats.rhs_evals << " rhs evaluations, "
-      << r.stats.pieces << " (re)starts; stick/slip switches " << r.stats.switches << " (" << r.stats.sticks
-      << " stick, " << r.stats.slips << " slip); " << number(r.stats.seconds * 1e3) << " ms\n";
+  err << "flatarm simulate: CVODE " << r.stats.steps << " steps, " << r.stats.rhs_evals
+      << " rhs evaluations, " << r.stats.pieces << " (re)starts; stick/slip switches " << r.stats.switches
+      << " (" << r.stats.sticks << " stick, " << r.stats.slips << " slip); " << number(r.stats.seconds * 1e3)
+      << " ms\n";
   return kExitOk;
 }
 
@@ -244,25 +248,33 @@ int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& er
 
 void add_simulate_command(CLI::App& app, Commands& commands) {
   auto cmd = std::make_shared<SimulateCommand>();
-  CLI::App* sub = app.add_subcommand("simulate", "drive the reference plant (CVODE, stick-slip friction) and write its trajectory as CSV");
+  CLI::App* sub = app.add_subcommand(
+      "simulate", "drive the reference plant (CVODE, stick-slip friction) and write its trajectory as CSV");
   add_plan_options(*sub, cmd->plan);
   sub->add_option("--input", cmd->input, "feedforward (the plan's voltage, default) or zero (0 V)")
       ->type_name("feedforward|zero");
-  sub->add_option("--x0", cmd->x0, "initial plant state [rad, rad/s, rad, rad/s]; default: the plan's state at t1")
+  sub->add_option("--x0", cmd->x0,
+                  "initial plant state [rad, rad/s, rad, rad/s]; default: the plan's state at t1")
       ->type_name("THETA,THETA_DOT,ALPHA,ALPHA_DOT");
-  sub->add_option("--t-end", cmd->t_end, "end of the simulation [s]; default t2 + hold")->type_name("SECONDS");
-  sub->add_option("--plant-params", cmd->plant.file, "plant parameters (TOML) over the planner's")->type_name("FILE");
-  sub->add_option("--plant-set", cmd->plant.sets, "override one plant parameter (repeatable), after --plant-params")
+  sub->add_option("--t-end", cmd->t_end, "end of the simulation [s]; default t2 + hold")
+      ->type_name("SECONDS");
+  sub->add_option("--plant-params", cmd->plant.file, "plant parameters (TOML) over the planner's")
+      ->type_name("FILE");
+  sub->add_option("--plant-set", cmd->plant.sets,
+                  "override one plant parameter (repeatable), after --plant-params")
       ->type_name("KEY=VALUE");
   sub->add_option("--rtol", cmd->rtol, "CVODE relative tolerance (default 1e-10)")->type_name("X");
-  sub->add_option("--atol", cmd->atol, "CVODE absolute tolerance on every state (default 1e-12)")->type_name("X");
+  sub->add_option("--atol", cmd->atol, "CVODE absolute tolerance on every state (default 1e-12)")
+      ->type_name("X");
   sub->add_option("--method", cmd->method, "CVODE method: adams (default) or bdf")->type_name("adams|bdf");
   sub->add_option("--tanh-friction", cmd->tanh_velocity,
                   "replace stick-slip by the smoothed fc tanh(theta_dot/V) (for comparison)")
       ->type_name("V");
-  sub->add_flag("--zoh", cmd->zoh,
-               "sample the feed-forward at --rate and hold it (as firmware does; implied by --scalar float)");
-  sub->add_option("--output,-o", cmd->output, "write to FILE (atomically) instead of stdout")->type_name("FILE");
+  sub->add_flag(
+      "--zoh", cmd->zoh,
+      "sample the feed-forward at --rate and hold it (as firmware does; implied by --scalar float)");
+  sub->add_option("--output,-o", cmd->output, "write to FILE (atomically) instead of stdout")
+      ->type_name("FILE");
   commands.add(sub, [cmd](std::ostream& out, std::ostream& err) { return run_simulate(*cmd, out, err); });
 }
 

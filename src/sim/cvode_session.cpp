@@ -20,8 +20,8 @@ void CvodeSession::on_error(int code, const char* module, const char* function,
                             void* self) {
   if (code > 0) return;  // warnings (e.g. t + h == t) are not failures
   auto* s = static_cast<CvodeSession*>(self);
-  s->cvode_text_ = std::string(module ? module : "CVODE") + " " + (function ? function : "") + ": " +
-                   (msg ? msg : "");
+  s->cvode_text_ =
+      std::string(module ? module : "CVODE") + " " + (function ? function : "") + ": " + (msg ? msg : "");
 }
 
 bool CvodeSession::check(int flag, const char* call) {

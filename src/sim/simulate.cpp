@@ -137,9 +137,10 @@ class Runner {
       return fail(ErrorCode::InputNotFinite, "the input is not finite at t = " + at_time(ctx_.bad_time),
                   cv_.flag());
     if (cv_.flag() == CV_TOO_MUCH_WORK)
-      return fail(ErrorCode::TooManySteps,
-                  std::string(what) + ": more than " + std::to_string(opt_.max_steps) + " steps; " + cv_.message(),
-                  cv_.flag());
+      return fail(
+          ErrorCode::TooManySteps,
+          std::string(what) + ": more than " + std::to_string(opt_.max_steps) + " steps; " + cv_.message(),
+          cv_.flag());
     return fail(ErrorCode::SolverFailure, cv_.message(), cv_.flag());
   }
   bool restart(double t, const PlantState& x, FrictionMode mode, double stop);
@@ -181,7 +182,8 @@ void Runner::emit_until(double t, const PlantState& x, bool inclusive) {
 
 bool Runner::harvest_counters() {
   long nst = 0, nfe = 0;
-  if (!cv_.check(CVodeGetNumSteps(cv_.mem(), &nst), "CVodeGetNumSteps")) return cvode_failed("CVodeGetNumSteps");
+  if (!cv_.check(CVodeGetNumSteps(cv_.mem(), &nst), "CVodeGetNumSteps"))
+    return cvode_failed("CVodeGetNumSteps");
   if (!cv_.check(CVodeGetNumRhsEvals(cv_.mem(), &nfe), "CVodeGetNumRhsEvals"))
     return cvode_failed("CVodeGetNumRhsEvals");
   steps_done_ += nst;
@@ -298,8 +300,8 @@ void Runner::run(const PlantState& x0, double t0, double t_end) {
       if (is_slip(mode)) x.theta_dot = 0;  // the root: the motor is at rest
       mode = detail::decide(ctx_.plant, ctx_.u, t, x);
       if (++out_.stats.switches > opt_.max_switches) {
-        fail(ErrorCode::TooManySwitches,
-             "more than " + std::to_string(opt_.max_switches) + " friction mode switches by t = " + at_time(t));
+        fail(ErrorCode::TooManySwitches, "more than " + std::to_string(opt_.max_switches) +
+                                             " friction mode switches by t = " + at_time(t));
         harvest_counters();
         return;
       }
@@ -332,7 +334,8 @@ std::string check_inputs(const Input& in, const PlantState& x0, double t0, doubl
     if (!std::isfinite(b)) return "breakpoints must be finite";
   for (std::size_t i = 0; i < o.output_times.size(); ++i) {
     const double t = o.output_times[i];
-    if (!std::isfinite(t) || t < t0 || t > t_end) return "output time " + at_time(t) + " is outside [t0, t_end]";
+    if (!std::isfinite(t) || t < t0 || t > t_end)
+      return "output time " + at_time(t) + " is outside [t0, t_end]";
     if (i > 0 && t < o.output_times[i - 1]) return "output times must be ascending";
   }
   return {};
@@ -346,8 +349,9 @@ Simulation simulate(const Parameters<double>& plant, const Input& input, const P
   Simulation out;
   const ParamCheck check = validate(plant);
   if (!check.ok()) {
-    out.error = SimError{ErrorCode::InvalidParameter,
-                         std::string("plant parameter ") + field_name(check.field) + " " + describe(check.error)};
+    out.error =
+        SimError{ErrorCode::InvalidParameter,
+                 std::string("plant parameter ") + field_name(check.field) + " " + describe(check.error)};
     return out;
   }
   if (std::string why = check_inputs(input, x0, t0, t_end, options); !why.empty()) {
@@ -364,9 +368,7 @@ Simulation simulate(const Parameters<double>& plant, const Input& input, const P
     }
     out.stats.steps = runner.steps();
     out.stats.rhs_evals = runner.rhs_evals();
-  } catch (const std::bad_alloc&) {
-    out.error = SimError{ErrorCode::SolverFailure, "out of memory"};
-  }
+  } catch (const std::bad_alloc&) { out.error = SimError{ErrorCode::SolverFailure, "out of memory"}; }
   out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -10,10 +10,10 @@
 namespace flatarm::test {
 
 struct CliRun {
-  int status{-1};       ///< exit status; -1 if killed (signal, timeout, rlimit)
+  int status{-1};  ///< exit status; -1 if killed (signal, timeout, rlimit)
   bool timed_out{false};
-  std::string out;      ///< everything written to stdout
-  std::string err;      ///< everything written to stderr
+  std::string out;  ///< everything written to stdout
+  std::string err;  ///< everything written to stderr
 };
 
 CliRun run_cli(const std::string& exe, const std::vector<std::string>& args, const std::string& cwd,

@@ -47,12 +47,12 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
     ParamError error;
   };
   const Bad bad[] = {
-      {Field::m, S(-0.4), ParamError::NotPositive},  {Field::Ks, S(0), ParamError::NotPositive},
-      {Field::h, inf, ParamError::NotFinite},        {Field::Km, nan, ParamError::NotFinite},
-      {Field::Kg, S(-0.0), ParamError::NotPositive}, {Field::Jh, -inf, ParamError::NotFinite},
+      {Field::m, S(-0.4), ParamError::NotPositive},    {Field::Ks, S(0), ParamError::NotPositive},
+      {Field::h, inf, ParamError::NotFinite},          {Field::Km, nan, ParamError::NotFinite},
+      {Field::Kg, S(-0.0), ParamError::NotPositive},   {Field::Jh, -inf, ParamError::NotFinite},
       {Field::JL, S(-1e-30), ParamError::NotPositive}, {Field::Rm, S(0), ParamError::NotPositive},
-      {Field::b, S(-1e-9), ParamError::Negative},    {Field::fc, nan, ParamError::NotFinite},
-      {Field::g, -inf, ParamError::NotFinite},       {Field::eta_g, S(1.0001), ParamError::NotEfficiency},
+      {Field::b, S(-1e-9), ParamError::Negative},      {Field::fc, nan, ParamError::NotFinite},
+      {Field::g, -inf, ParamError::NotFinite},         {Field::eta_g, S(1.0001), ParamError::NotEfficiency},
       {Field::eta_m, S(0), ParamError::NotEfficiency}, {Field::vmax, S(0), ParamError::NotPositive},
       {Field::imax, S(-3), ParamError::NotPositive},
   };

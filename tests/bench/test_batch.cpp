@@ -7,8 +7,8 @@
 namespace flatarm::test {
 inline int eigen_assert_failures = 0;
 }
-#define eigen_assert(x)                                                 \
-  do {                                                                  \
+#define eigen_assert(x)                                                  \
+  do {                                                                   \
     if (!static_cast<bool>(x)) ++::flatarm::test::eigen_assert_failures; \
   } while (false)
 
@@ -34,9 +34,8 @@ using Times = Eigen::Array<S, Eigen::Dynamic, 1>;
 
 template <class S>
 std::array<S, kBatchColumns> row_of(const Sample<S>& s) {
-  return {s.y[0],      s.y[1],      s.y[2],          s.y[3],           s.y[4],
-          s.x.theta,   s.x.theta_dot, s.x.alpha,     s.x.alpha_dot,    s.x.theta_ddot,
-          s.x.alpha_ddot, s.x.torque, s.x.current,   s.x.voltage};
+  return {s.y[0],    s.y[1],        s.y[2],         s.y[3],         s.y[4],     s.x.theta,   s.x.theta_dot,
+          s.x.alpha, s.x.alpha_dot, s.x.theta_ddot, s.x.alpha_ddot, s.x.torque, s.x.current, s.x.voltage};
 }
 
 /// Relative tolerance against each column's own scale (its largest magnitude over the
@@ -73,7 +72,8 @@ int expect_rows_match(const Generator<S>& gen, const Times<S>& t, const BatchTab
     for (int c = 0; c < kBatchColumns; ++c) {
       if (flip && c >= torque) continue;
       EXPECT_LE(std::fabs(out(i, c) - r[c]), kTol<S> * scale[c])
-          << "row " << i << " t = " << t[i] << " column " << c << ": batch " << out(i, c) << " sample " << r[c];
+          << "row " << i << " t = " << t[i] << " column " << c << ": batch " << out(i, c) << " sample "
+          << r[c];
     }
   }
   return sign_flips;
@@ -147,7 +147,8 @@ TYPED_TEST(BatchTest, WritesOnlyTheRowsBothSidesHave) {
   EXPECT_EQ(whole.bottomRows(10).maxCoeff(), S(-7));
   Sample<S> s;
   gen.sample(t[39], s);
-  EXPECT_NEAR_REL(whole(39, static_cast<int>(BatchColumn::voltage)), s.x.voltage, S(100) * test::Tol<S>::ulp4);
+  EXPECT_NEAR_REL(whole(39, static_cast<int>(BatchColumn::voltage)), s.x.voltage,
+                  S(100) * test::Tol<S>::ulp4);
 }
 
 TYPED_TEST(BatchTest, AllocatesNothing) {
@@ -176,10 +177,17 @@ TYPED_TEST(BatchTest, AllocatesNothing) {
 
   // Both detectors work: an Eigen heap array trips the first, a std::vector the second.
   Eigen::internal::set_is_malloc_allowed(false);
-  { Times<S> heap(n); heap.setZero(); (void)heap; }
+  {
+    Times<S> heap(n);
+    heap.setZero();
+    (void)heap;
+  }
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_GT(test::eigen_assert_failures, 0);
-  { std::vector<int> v(10); (void)v; }
+  {
+    std::vector<int> v(10);
+    (void)v;
+  }
   EXPECT_GT(test::allocations() - before, 0);
 }
 

@@ -52,8 +52,8 @@ TEST(CliSimulate, PaperMoveTracksToANanoradian) {
 }
 
 TEST(CliSimulate, DefaultsStartAtThePlansStateAndDriveItsVoltage) {
-  const auto r = run_cli({"simulate", "--from", "0.1", "--to", "0.2", "--t1", "0.5", "--duration", "0.5",
-                          "--rate", "200"});
+  const auto r = run_cli(
+      {"simulate", "--from", "0.1", "--to", "0.2", "--t1", "0.5", "--duration", "0.5", "--rate", "200"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = test::parse_csv<double>(r.out);
   ASSERT_EQ(csv.rows.size(), 101u);
@@ -74,8 +74,8 @@ TEST(CliSimulate, DefaultsStartAtThePlansStateAndDriveItsVoltage) {
 }
 
 TEST(CliSimulate, ZeroInputLeavesReferenceEmptyAndFallsLikeFig5) {
-  const auto r = run_cli(with_move({"--input", "zero", "--x0", "1,0,0,0", "--t-end", "3", "--plant-set", "fc=0",
-                                    "--plant-set", "b=0"}));
+  const auto r = run_cli(with_move(
+      {"--input", "zero", "--x0", "1,0,0,0", "--t-end", "3", "--plant-set", "fc=0", "--plant-set", "b=0"}));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto lines = test::split(r.out, '\n');
   ASSERT_EQ(lines.size(), 3003u);  // header, 3001 rows, final newline
@@ -135,11 +135,13 @@ TEST(CliSimulate, FloatGeneratorIsSampledAndHeldLikeFirmware) {
 
 TEST(CliSimulate, BadInputExitsTwoWithNothingOnStdout) {
   const std::vector<std::vector<std::string>> cases{
-      {"--input", "ramp"},        {"--x0", "1,2,3"},           {"--x0", "1,2,3,nan"},
-      {"--t-end", "0"},           {"--t-end", "x"},            {"--rtol", "-1"},
-      {"--atol", "0"},            {"--plant-set", "Ks=0"},     {"--plant-set", "nope=1"},
-      {"--plant-params", "/nonexistent/plant.toml"},           {"--method", "rk4"},
-      {"--tanh-friction", "0"},   {"--rate", "0"},             {"--output", "/nonexistent/dir/x.csv"}};
+      {"--input", "ramp"},       {"--x0", "1,2,3"},
+      {"--x0", "1,2,3,nan"},     {"--t-end", "0"},
+      {"--t-end", "x"},          {"--rtol", "-1"},
+      {"--atol", "0"},           {"--plant-set", "Ks=0"},
+      {"--plant-set", "nope=1"}, {"--plant-params", "/nonexistent/plant.toml"},
+      {"--method", "rk4"},       {"--tanh-friction", "0"},
+      {"--rate", "0"},           {"--output", "/nonexistent/dir/x.csv"}};
   for (const auto& extra : cases) {
     const auto r = run_cli(with_move(extra));
     EXPECT_EQ(r.status, 2) << extra[0] << " " << extra[1] << ": " << r.err;

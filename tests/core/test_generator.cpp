@@ -32,7 +32,10 @@ TYPED_TEST(GeneratorTest, PlanAndSampleNeverAllocate) {
   EXPECT_EQ(test::allocations() - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
   // The counter works: a vector allocates.
-  { std::vector<int> v(10); (void)v; }
+  {
+    std::vector<int> v(10);
+    (void)v;
+  }
   EXPECT_GT(test::allocations() - before, 0);
 }
 
@@ -47,13 +50,19 @@ TYPED_TEST(GeneratorTest, InvalidParametersAreNamedAndLeaveThePlanUnchanged) {
   };
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const Case cases[] = {
-      {Field::m, S(0), ParamError::NotPositive},       {Field::Ks, S(-1), ParamError::NotPositive},
-      {Field::Km, S(0), ParamError::NotPositive},      {Field::Kg, S(-70), ParamError::NotPositive},
-      {Field::Jh, S(0), ParamError::NotPositive},      {Field::JL, S(0), ParamError::NotPositive},
-      {Field::Rm, S(0), ParamError::NotPositive},      {Field::b, S(-0.1), ParamError::Negative},
-      {Field::fc, S(-1), ParamError::Negative},        {Field::g, nan, ParamError::NotFinite},
+      {Field::m, S(0), ParamError::NotPositive},
+      {Field::Ks, S(-1), ParamError::NotPositive},
+      {Field::Km, S(0), ParamError::NotPositive},
+      {Field::Kg, S(-70), ParamError::NotPositive},
+      {Field::Jh, S(0), ParamError::NotPositive},
+      {Field::JL, S(0), ParamError::NotPositive},
+      {Field::Rm, S(0), ParamError::NotPositive},
+      {Field::b, S(-0.1), ParamError::Negative},
+      {Field::fc, S(-1), ParamError::Negative},
+      {Field::g, nan, ParamError::NotFinite},
       {Field::h, std::numeric_limits<S>::infinity(), ParamError::NotFinite},
-      {Field::eta_g, S(1.5), ParamError::NotEfficiency}, {Field::eta_m, S(0), ParamError::NotEfficiency},
+      {Field::eta_g, S(1.5), ParamError::NotEfficiency},
+      {Field::eta_m, S(0), ParamError::NotEfficiency},
   };
   for (const Case& c : cases) {
     Parameters<S> p = Parameters<S>::table1();

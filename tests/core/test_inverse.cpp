@@ -24,8 +24,10 @@ P random_params(std::mt19937_64& g) {
   P p;
   for (const auto& f : kFields) {
     double& v = field_ref(p, f.field);
-    if (f.rule == Rule::Efficiency) v = test::uniform<double>(g, 0.5, 1.0);
-    else v *= test::uniform<double>(g, 0.5, 1.5);
+    if (f.rule == Rule::Efficiency)
+      v = test::uniform<double>(g, 0.5, 1.0);
+    else
+      v *= test::uniform<double>(g, 0.5, 1.5);
   }
   return p;
 }

@@ -118,9 +118,11 @@ TYPED_TEST(PolynomialTest, EvaluationMatchesNaiveSumOnBothHalves) {
       Jet<S> j{};
       p.evaluate(S(delta * double(T)), j);
       for (int r = 0; r <= kJetOrder; ++r) {
-        const double ref = naive_derivative(p.coefficients(), double(S(delta * double(T))) / double(T), r, double(T));
+        const double ref =
+            naive_derivative(p.coefficients(), double(S(delta * double(T))) / double(T), r, double(T));
         // Both expansions are solved in S: they agree to a few roundings of the largest term.
-        const double bound = 32 * std::numeric_limits<S>::epsilon() * term_magnitude(p.coefficients(), r, double(T));
+        const double bound =
+            32 * std::numeric_limits<S>::epsilon() * term_magnitude(p.coefficients(), r, double(T));
         EXPECT_NEAR(double(j[r]), ref, bound) << "delta=" << delta << " r=" << r;
       }
     }

@@ -26,7 +26,8 @@ TEST(Energy, IsAFirstIntegralOfTheIndependentRhs) {
   auto g = flatarm::test::rng(7);
   for (int i = 0; i < 50; ++i) {
     const PlantState x{flatarm::test::uniform<double>(g, -3, 3), flatarm::test::uniform<double>(g, -5, 5),
-                       flatarm::test::uniform<double>(g, -0.5, 0.5), flatarm::test::uniform<double>(g, -5, 5)};
+                       flatarm::test::uniform<double>(g, -0.5, 0.5),
+                       flatarm::test::uniform<double>(g, -5, 5)};
     // Zero motor torque: the voltage that exactly cancels the back-emf.
     const double V = p.Kg * p.Km * x.theta_dot;
     const auto d = flatarm::test::plant_rhs(p, x.theta, x.theta_dot, x.alpha, x.alpha_dot, V);
@@ -36,7 +37,8 @@ TEST(Energy, IsAFirstIntegralOfTheIndependentRhs) {
                         x.alpha_dot + s * d.alpha_ddot};
     };
     const double dE = (mechanical_energy(p, moved(h)) - mechanical_energy(p, moved(-h))) / (2 * h);
-    const double scale = std::fabs(p.Ks * x.alpha * x.alpha_dot) + std::fabs(p.m * p.g * p.h * x.theta_dot) + 1;
+    const double scale =
+        std::fabs(p.Ks * x.alpha * x.alpha_dot) + std::fabs(p.m * p.g * p.h * x.theta_dot) + 1;
     EXPECT_LT(std::fabs(dE), 1e-7 * scale) << "state " << i;
   }
 }

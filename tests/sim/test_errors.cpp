@@ -25,7 +25,9 @@ TEST(Errors, InvalidPlantParameterIsNamed) {
 
 TEST(Errors, InvalidArgumentsAreRejected) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto code = [](const Simulation& r) { return r.ok() ? std::string("ok") : std::string(describe(r.error->code)); };
+  auto code = [](const Simulation& r) {
+    return r.ok() ? std::string("ok") : std::string(describe(r.error->code));
+  };
   const std::string invalid = describe(ErrorCode::InvalidInput);
   EXPECT_EQ(code(simulate(kTable1, Input{}, kRest, 0, 1)), invalid);
   EXPECT_EQ(code(simulate(kTable1, zero_voltage(), kRest, 1, 1)), invalid);
@@ -56,7 +58,8 @@ TEST(Errors, NonFiniteInputStopsWithTheTime) {
 }
 
 TEST(Errors, ThrowingInputIsReported) {
-  const Input in{InputKind::Voltage, [](double t) -> double {
+  const Input in{InputKind::Voltage,
+                 [](double t) -> double {
                    if (t > 0.5) throw std::runtime_error("sensor unplugged");
                    return 0.0;
                  },

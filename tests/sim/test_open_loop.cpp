@@ -96,11 +96,13 @@ TEST(OpenLoop, Fig6WithSmoothedFrictionTheMotorCreeps) {
   o.tanh_velocity = 0.03;
   o.method = Method::Bdf;
   o.output_times = sample_times(0, 10, 10);
-  const Simulation r = simulate(Parameters<double>::table1(), zero_voltage(), PlantState{1.0, 0.0, 0.0, 0.0}, 0, 10, o);
+  const Simulation r =
+      simulate(Parameters<double>::table1(), zero_voltage(), PlantState{1.0, 0.0, 0.0, 0.0}, 0, 10, o);
   ASSERT_TRUE(r.ok()) << r.error->message;
   EXPECT_EQ(r.stats.switches, 0);
   EXPECT_NEAR(r.samples.back().x.theta, 0.9686, 0.0005);
-  for (std::size_t i = 1; i < r.samples.size(); ++i) EXPECT_LT(r.samples[i].x.theta, r.samples[i - 1].x.theta);
+  for (std::size_t i = 1; i < r.samples.size(); ++i)
+    EXPECT_LT(r.samples[i].x.theta, r.samples[i - 1].x.theta);
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ PlantState rk4(const Parameters<double>& p, PlantState x, double (*volts)(double
   };
   for (int i = 0; i < n; ++i) {
     const double t = i * h;
-    const PlantState k1 = f(x, t), k2 = f(axpy(x, h / 2, k1), t + h / 2), k3 = f(axpy(x, h / 2, k2), t + h / 2),
-                     k4 = f(axpy(x, h, k3), t + h);
+    const PlantState k1 = f(x, t), k2 = f(axpy(x, h / 2, k1), t + h / 2),
+                     k3 = f(axpy(x, h / 2, k2), t + h / 2), k4 = f(axpy(x, h, k3), t + h);
     x = PlantState{x.theta + h / 6 * (k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta),
                    x.theta_dot + h / 6 * (k1.theta_dot + 2 * k2.theta_dot + 2 * k3.theta_dot + k4.theta_dot),
                    x.alpha + h / 6 * (k1.alpha + 2 * k2.alpha + 2 * k3.alpha + k4.alpha),

@@ -13,7 +13,9 @@ namespace {
 // Hanging at rest (g < 0: y = 0 hangs down), so the spring carries nothing.
 constexpr PlantState kRest{0.0, 0.0, 0.0, 0.0};
 
-double breakaway_volts(const Parameters<double>& p) { return p.fc * p.Rm / (p.eta_g * p.eta_m * p.Kg * p.Km); }
+double breakaway_volts(const Parameters<double>& p) {
+  return p.fc * p.Rm / (p.eta_g * p.eta_m * p.Kg * p.Km);
+}
 
 TEST(StickSlip, AStepBelowBreakawayHoldsTheMotorExactly) {
   const Parameters<double> p = Parameters<double>::table1();

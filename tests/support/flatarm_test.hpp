@@ -23,8 +23,8 @@ template <class Scalar>
   if (diff <= tol * scale) return ::testing::AssertionSuccess();
   std::ostringstream os;
   os.precision(17);
-  os << ea << " = " << a << " and " << eb << " = " << b << " differ by " << diff << " > " << etol
-     << " * " << scale << " = " << tol * scale;
+  os << ea << " = " << a << " and " << eb << " = " << b << " differ by " << diff << " > " << etol << " * "
+     << scale << " = " << tol * scale;
   return ::testing::AssertionFailure() << os.str();
 }
 

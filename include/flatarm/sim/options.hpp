@@ -12,11 +12,11 @@ enum class Method {
 };
 
 struct Options {
-  double rtol{1e-10};           ///< relative tolerance
-  double atol{1e-12};           ///< absolute tolerance on every state
-  long max_steps{500000};       ///< total CVODE steps over the whole run
-  int max_switches{100000};     ///< total stick/slip mode switches
-  double max_step{0};           ///< largest step [s]; 0: no limit
+  double rtol{1e-10};        ///< relative tolerance
+  double atol{1e-12};        ///< absolute tolerance on every state
+  long max_steps{500000};    ///< total CVODE steps over the whole run
+  int max_switches{100000};  ///< total stick/slip mode switches
+  double max_step{0};        ///< largest step [s]; 0: no limit
   Method method{Method::Adams};
   /// 0: stick-slip Coulomb friction (the reference model). > 0: the common smoothed
   /// substitute F_c = fc tanh(theta'/v) with this v [rad/s], no sticking and no switching

@@ -26,13 +26,13 @@ struct SimSample {
 };
 
 struct SimStats {
-  long steps{};         ///< CVODE steps, all pieces
-  long rhs_evals{};     ///< right-hand side evaluations
-  long pieces{};        ///< integrations between breakpoints and switches (CVODE (re)starts)
-  int switches{};       ///< friction mode changes
-  int sticks{};         ///< times the motor stuck (entered Stuck)
-  int slips{};          ///< times the motor started slipping (Slip entered from Stuck or at t0/a reversal)
-  double seconds{};     ///< wall-clock time of simulate()
+  long steps{};      ///< CVODE steps, all pieces
+  long rhs_evals{};  ///< right-hand side evaluations
+  long pieces{};     ///< integrations between breakpoints and switches (CVODE (re)starts)
+  int switches{};    ///< friction mode changes
+  int sticks{};      ///< times the motor stuck (entered Stuck)
+  int slips{};       ///< times the motor started slipping (Slip entered from Stuck or at t0/a reversal)
+  double seconds{};  ///< wall-clock time of simulate()
 };
 
 enum class ErrorCode {
@@ -66,7 +66,7 @@ struct Simulation {
 /// friction mode is decided at t0, at each breakpoint and at each CVODE root (stick: the net
 /// motor torque tau + Ks alpha leaves [-fc, fc]; slip: theta' returns to zero). Never throws
 /// for bad input; returns an error instead.
-Simulation simulate(const Parameters<double>& plant, const Input& input, const PlantState& x0,
-                    double t0, double t_end, const Options& options = {});
+Simulation simulate(const Parameters<double>& plant, const Input& input, const PlantState& x0, double t0,
+                    double t_end, const Options& options = {});
 
 }  // namespace flatarm::sim

@@ -15,10 +15,10 @@ struct PlantState {
 
 /// Coulomb regime of the motor joint.
 enum class FrictionMode {
-  None,         ///< fc = 0 (or the smoothed tanh model): no switching
-  Stuck,        ///< theta' == 0, static friction holds the motor, the link still moves
-  SlipPositive, ///< theta' > 0, F_c = +fc
-  SlipNegative, ///< theta' < 0, F_c = -fc
+  None,          ///< fc = 0 (or the smoothed tanh model): no switching
+  Stuck,         ///< theta' == 0, static friction holds the motor, the link still moves
+  SlipPositive,  ///< theta' > 0, F_c = +fc
+  SlipNegative,  ///< theta' < 0, F_c = -fc
 };
 
 constexpr const char* describe(FrictionMode m) noexcept {
