@@ -146,7 +146,7 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
         c[k] = std::cos(y[0][k]);
       }
     }
-    const Scalar A = md.mgh * md.inv_Ks, Bj = md.JL * md.inv_Ks;
+    const Scalar A = md.alpha_per_sin, Bj = md.alpha_per_yddot;
     const Block Ay1 = A * y[1];
     const Block spring = md.mgh * s - md.JL * y[2];
     const Block alpha_dot = c * Ay1 - Bj * y[3];
@@ -167,7 +167,7 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
     col(BatchColumn::alpha_ddot) = alpha_ddot;
     col(BatchColumn::torque) = torque;
     col(BatchColumn::current) = torque * md.amps_per_nm;
-    col(BatchColumn::voltage) = (md.Rm * md.amps_per_nm) * torque + md.k_emf * theta_dot;
+    col(BatchColumn::voltage) = md.volts_per_nm * torque + md.k_emf * theta_dot;
   }
   one_by_one(i0, n - i0);
   return n;

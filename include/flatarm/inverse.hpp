@@ -53,7 +53,7 @@ inline void inverse(const Model<Scalar>& md, const Jet<Scalar>& y, MotionState<S
   const Scalar c = cos(y0);
   // Products that do not need sin/cos are formed first, so that few dependent operations
   // follow sin/cos (that chain is the sample's latency).
-  const Scalar A = md.mgh * md.inv_Ks, B = md.JL * md.inv_Ks;  // alpha = A sin y - B y''
+  const Scalar A = md.alpha_per_sin, B = md.alpha_per_yddot;  // alpha = A sin y - B y''
   const Scalar Ay1 = A * y1, Ay2 = A * y2, Ay1y1 = Ay1 * y1;
   // alpha and its derivatives from JL y'' + Ks alpha - mgh sin y = 0.
   const Scalar spring = md.mgh * s - md.JL * y2;  // = Ks alpha
@@ -68,7 +68,7 @@ inline void inverse(const Model<Scalar>& md, const Jet<Scalar>& y, MotionState<S
   const Scalar coulomb = x.theta_dot > Scalar(0) ? md.fc : (x.theta_dot < Scalar(0) ? -md.fc : Scalar(0));
   x.torque = (md.Jh * x.theta_ddot + (md.b * x.theta_dot - spring)) + coulomb;
   x.current = x.torque * md.amps_per_nm;
-  x.voltage = (md.Rm * md.amps_per_nm) * x.torque + md.k_emf * x.theta_dot;
+  x.voltage = md.volts_per_nm * x.torque + md.k_emf * x.theta_dot;
 }
 
 }  // namespace flatarm

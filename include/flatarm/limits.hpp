@@ -139,7 +139,7 @@ inline Magnitudes<Scalar> cell_bound(const Model<Scalar>& md, const Scalar (&d)[
   MotionState<Scalar> x{};
   inverse(md, jet, x);
   at_mid = magnitudes(x);
-  const Scalar volts_per_nm = md.Rm * md.amps_per_nm;
+  const Scalar volts_per_nm = md.volts_per_nm;
   const Scalar coulomb = md.fc * sgn(x.theta_dot);
   const Scalar tau_s = x.torque - coulomb;
   const Scalar v_s = x.voltage - volts_per_nm * coulomb;

@@ -9,16 +9,19 @@ namespace flatarm {
 
 template <class Scalar>
 struct Model {
-  Scalar mgh{};          ///< m g h [N m], negative with the paper's g
-  Scalar Ks{};           ///< joint stiffness
-  Scalar inv_Ks{};       ///< 1/Ks
-  Scalar JL{};           ///< link inertia
-  Scalar Jh{};           ///< hub inertia
-  Scalar b{};            ///< viscous friction
-  Scalar fc{};           ///< Coulomb friction
-  Scalar k_emf{};        ///< Kg Km: back-emf per motor-side rad/s [V s/rad]
-  Scalar amps_per_nm{};  ///< 1/(eta_g eta_m Kg Km): armature current per motor-side torque [A/(N m)]
-  Scalar Rm{};           ///< armature resistance
+  Scalar mgh{};              ///< m g h [N m], negative with the paper's g
+  Scalar Ks{};               ///< joint stiffness
+  Scalar inv_Ks{};           ///< 1/Ks
+  Scalar JL{};               ///< link inertia
+  Scalar Jh{};               ///< hub inertia
+  Scalar b{};                ///< viscous friction
+  Scalar fc{};               ///< Coulomb friction
+  Scalar k_emf{};            ///< Kg Km: back-emf per motor-side rad/s [V s/rad]
+  Scalar amps_per_nm{};      ///< 1/(eta_g eta_m Kg Km): armature current per motor-side torque [A/(N m)]
+  Scalar Rm{};               ///< armature resistance
+  Scalar alpha_per_sin{};    ///< mgh/Ks: alpha = alpha_per_sin sin y - alpha_per_yddot y''
+  Scalar alpha_per_yddot{};  ///< JL/Ks
+  Scalar volts_per_nm{};     ///< Rm/(eta_g eta_m Kg Km): resistive voltage per motor-side torque
 
   /// Precomputes from validated parameters (the caller validates; see validate()).
   static constexpr Model from(const Parameters<Scalar>& p) noexcept {
@@ -33,6 +36,9 @@ struct Model {
     out.k_emf = p.Kg * p.Km;
     out.amps_per_nm = Scalar(1) / (p.eta_g * p.eta_m * p.Kg * p.Km);
     out.Rm = p.Rm;
+    out.alpha_per_sin = out.mgh * out.inv_Ks;
+    out.alpha_per_yddot = out.JL * out.inv_Ks;
+    out.volts_per_nm = out.Rm * out.amps_per_nm;
     return out;
   }
 };
