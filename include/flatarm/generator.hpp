@@ -1,7 +1,9 @@
 #pragma once
 /// @file generator.hpp
-/// Plan + inverse: the feed-forward generator called once per control cycle.
+/// Plan + inverse: the single-link feed-forward generator called once per control cycle, the
+/// pair (boundary polynomial, single-link model) of feedforward.hpp.
 
+#include "flatarm/feedforward.hpp"
 #include "flatarm/inverse.hpp"
 #include "flatarm/model.hpp"
 #include "flatarm/parameters.hpp"
@@ -17,20 +19,20 @@ struct Status {
   constexpr bool ok() const noexcept { return result == Result::Ok; }
 };
 
-/// One sample of the feed-forward.
+/// One sample of the single-link feed-forward: y = theta + alpha and its derivatives, the
+/// states and inputs from the inverse.
 template <class Scalar>
-struct Sample {
-  Scalar t{};
-  Jet<Scalar> y{};          ///< flat output y = theta + alpha and its derivatives
-  MotionState<Scalar> x{};  ///< states and inputs from the inverse
-  Phase phase{Phase::Before};
-};
+using Sample = BasicSample<Scalar, Jet<Scalar>, MotionState<Scalar>>;
 
 /// Rest-to-rest or general boundary-value feed-forward for the vertical flexible-joint arm.
 /// Real-time: no allocation, no exceptions, no RTTI, no I/O; plan() does all the work that
 /// does not depend on t, sample() is noexcept and branch-light.
 template <class Scalar, int N = 4>
-class Generator {
+class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar>> {
+  using Base = FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar>>;
+  using Base::arm_;
+  using Base::trajectory_;
+
  public:
   using Polynomial = BoundaryPolynomial<Scalar, N>;
   using Boundary = typename Polynomial::Boundary;
@@ -41,9 +43,9 @@ class Generator {
     const ParamCheck check = validate(params);
     if (!check.ok()) return {Result::InvalidParameter, check};
     // build() leaves the polynomial unchanged on failure, so no copy is needed here.
-    const Result r = polynomial_.build(from, to, t1, t2);
+    const Result r = trajectory_.build(from, to, t1, t2);
     if (r != Result::Ok) return {r, {}};
-    model_ = Model<Scalar>::from(params);
+    arm_ = Model<Scalar>::from(params);
     return {};
   }
 
@@ -52,20 +54,10 @@ class Generator {
     return plan(params, at_rest<Scalar, N>(y1), at_rest<Scalar, N>(y2), t1, t2);
   }
 
-  /// The feed-forward at time t, written into out. Returns out.phase.
-  Phase sample(Scalar t, Sample<Scalar>& out) const noexcept {
-    out.t = t;
-    out.phase = polynomial_.evaluate(t, out.y);
-    inverse(model_, out.y, out.x);
-    return out.phase;
-  }
+  Generator() noexcept : Base(Polynomial{}, Model<Scalar>::from(Parameters<Scalar>::table1())) {}
 
-  const Polynomial& polynomial() const noexcept { return polynomial_; }
-  const Model<Scalar>& model() const noexcept { return model_; }
-
- private:
-  Polynomial polynomial_{};
-  Model<Scalar> model_{Model<Scalar>::from(Parameters<Scalar>::table1())};
+  const Polynomial& polynomial() const noexcept { return trajectory_; }
+  const Model<Scalar>& model() const noexcept { return arm_; }
 };
 
 using Generatord = Generator<double>;

@@ -71,4 +71,14 @@ inline void inverse(const Model<Scalar>& md, const Jet<Scalar>& y, MotionState<S
   x.voltage = md.volts_per_nm * x.torque + md.k_emf * x.theta_dot;
 }
 
+template <class Scalar>
+inline void Model<Scalar>::inverse(const Flat& y, State& x) const noexcept {
+  ::flatarm::inverse(*this, y, x);
+}
+
+template <class Scalar>
+inline Scalar Model<Scalar>::motor_rate(const State& x, int /*j*/) noexcept {
+  return x.theta_dot;
+}
+
 }  // namespace flatarm

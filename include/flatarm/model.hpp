@@ -3,12 +3,22 @@
 /// Parameters turned into the constants the inverse uses, computed once per plan
 /// (Pinocchio-style: immutable parameters, precomputed model).
 
+#include "flatarm/jet.hpp"
 #include "flatarm/parameters.hpp"
 
 namespace flatarm {
 
 template <class Scalar>
+struct MotionState;
+
+/// The single-link arm model (the arm-model concept of feedforward.hpp, with one motor).
+template <class ScalarT>
 struct Model {
+  using Scalar = ScalarT;
+  using Flat = Jet<Scalar>;
+  using State = MotionState<Scalar>;
+  static constexpr int kMotors = 1;
+
   Scalar mgh{};              ///< m g h [N m], negative with the paper's g
   Scalar Ks{};               ///< joint stiffness
   Scalar inv_Ks{};           ///< 1/Ks
@@ -41,6 +51,11 @@ struct Model {
     out.volts_per_nm = out.Rm * out.amps_per_nm;
     return out;
   }
+
+  /// States and inputs from the flat output's jet (defined in inverse.hpp).
+  void inverse(const Flat& y, State& x) const noexcept;
+  /// theta', whose sign switches the Coulomb term (one motor: j is ignored).
+  static Scalar motor_rate(const State& x, int /*j*/) noexcept;
 };
 
 }  // namespace flatarm

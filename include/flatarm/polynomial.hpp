@@ -8,6 +8,7 @@
 
 #include "flatarm/jet.hpp"
 #include "flatarm/status.hpp"
+#include "flatarm/trajectory.hpp"
 
 namespace flatarm {
 
@@ -173,11 +174,13 @@ constexpr BoundaryJet<Scalar, N> at_rest(Scalar y) noexcept {
 /// about t2, and the second half of the move is evaluated in x = (t2 - t)/(t2 - t1): then the
 /// end jet is reproduced exactly and small end velocities keep their relative accuracy (the
 /// sign of theta' decides the Coulomb term).
-template <class Scalar, int N = 4>
+template <class ScalarT, int N = 4>
 class BoundaryPolynomial {
+ public:
+  using Scalar = ScalarT;
+  using Flat = Jet<Scalar>;  ///< the trajectory concept (trajectory.hpp)
   static_assert(N >= 1, "at least position and velocity must be matched");
 
- public:
   static constexpr int kOrder = N;
   static constexpr int kDegree = 2 * N + 1;
   using Boundary = BoundaryJet<Scalar, N>;
@@ -269,6 +272,10 @@ class BoundaryPolynomial {
   Scalar t1() const noexcept { return t1_; }
   Scalar t2() const noexcept { return t2_; }
   Scalar duration() const noexcept { return t2_ - t1_; }
+  /// The trajectory concept (trajectory.hpp): one polynomial has no interior breakpoint.
+  Scalar t_start() const noexcept { return t1_; }
+  Scalar t_end() const noexcept { return t2_; }
+  int breakpoints(Scalar* /*out*/, int /*capacity*/) const noexcept { return 0; }
   /// The jets held before t1 and after t2 (the polynomial's own jets at its ends).
   const Jet<Scalar>& start_jet() const noexcept { return start_; }
   const Jet<Scalar>& end_jet() const noexcept { return end_; }
