@@ -1,6 +1,6 @@
 // flatarm_bench: per-sample latency against the arithmetic floor, planning, batch evaluation
 // and the simulator, as a human table or (--json FILE) one flat JSON object.
-// See docs/sections/performance.md.
+// See docs/performance.md.
 
 #include <chrono>
 #include <cmath>

@@ -18,11 +18,15 @@ set(_san "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame
 string(APPEND CMAKE_CXX_FLAGS " ${_san} -fsanitize=fuzzer-no-link")
 string(APPEND CMAKE_EXE_LINKER_FLAGS " ${_san}")
 
-# The flatarm tree with the CLI (its TOML loader and argument handling are fuzzed), no tests.
+# The flatarm tree with the CLI (its TOML loader and argument handling are fuzzed) and the
+# simulator it needs; no tests, bench, examples, C API or install rules.
+set(FLATARM_BUILD_SIM ON)
 set(FLATARM_BUILD_CLI ON)
+set(FLATARM_BUILD_CAPI OFF)
 set(FLATARM_BUILD_TESTS OFF)
 set(FLATARM_BUILD_BENCH OFF)
-set(FLATARM_BUILD_TOOLS OFF)
+set(FLATARM_BUILD_EXAMPLES OFF)
+set(FLATARM_INSTALL OFF)
 add_subdirectory(.. flatarm EXCLUDE_FROM_ALL)
 # clang warns about things gcc does not; a new clang-only warning in someone's file must not
 # stop the fuzzers from building (tools/lint is where warnings are enforced).

@@ -1,13 +1,13 @@
-# Compiled parts: one folder per component, each with its own CMakeLists.txt.
-file(GLOB _parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT _parts)
-# The simulator comes before the CLI that links it.
-list(REMOVE_ITEM _parts sim)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
-  add_subdirectory(sim)
+# The compiled components, one folder each, in dependency order. A new component is a folder with
+# its own CMakeLists.txt, a FLATARM_BUILD_<NAME> option in the top-level CMakeLists.txt, a block
+# here, its install rules in cmake/install.cmake and its tests' block in tests/CMakeLists.txt.
+if(FLATARM_BUILD_SIM)
+  add_subdirectory(sim)      # flatarm::sim: the CVODE reference plant
+  add_subdirectory(compare)  # flatarm_compare: the comparison study (not installed)
 endif()
-foreach(_part IN LISTS _parts)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
-    add_subdirectory(${_part})
-  endif()
-endforeach()
+if(FLATARM_BUILD_CAPI)
+  add_subdirectory(capi)     # flatarm::c: the C interface
+endif()
+if(FLATARM_BUILD_CLI)
+  add_subdirectory(cli)      # the `flatarm` executable (links sim and compare)
+endif()

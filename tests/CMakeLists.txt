@@ -12,11 +12,32 @@ add_library(flatarm_alloc_counter STATIC support/alloc_counter.cpp)
 target_include_directories(flatarm_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(flatarm_alloc_counter PRIVATE flatarm_warnings)
 
-# One folder per area; each holds its own CMakeLists.txt.
-file(GLOB _areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT _areas)
-foreach(_area IN LISTS _areas)
-  if(NOT _area STREQUAL "support" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_area}/CMakeLists.txt)
-    add_subdirectory(${_area})
-  endif()
-endforeach()
+# One folder per area, each with its own CMakeLists.txt; an area is added only when the component
+# it tests is built.
+# The header-only core (always).
+add_subdirectory(core)
+add_subdirectory(edge)
+add_subdirectory(planning)
+add_subdirectory(derivation)
+add_subdirectory(bench)      # batch evaluation; the flatarm_bench smoke test with FLATARM_BUILD_BENCH
+add_subdirectory(badinput)   # the library API; the CLI's half when the CLI is built
+# Install tree, consumer project, pkg-config + Makefile build, SUNDIALS-free configure.
+if(FLATARM_INSTALL)
+  add_subdirectory(consumer)
+endif()
+if(FLATARM_BUILD_SIM)
+  add_subdirectory(sim)
+  add_subdirectory(planning_sim)
+endif()
+if(FLATARM_BUILD_CAPI)
+  add_subdirectory(capi)
+  add_subdirectory(firmware)  # examples/firmware: cross build, QEMU, bit-exact with the host
+endif()
+if(FLATARM_BUILD_CLI)
+  add_subdirectory(cli)
+  add_subdirectory(cli_planning)
+  add_subdirectory(cli_simulate)
+endif()
+if(FLATARM_BUILD_SIM)
+  add_subdirectory(compare)  # the library; `flatarm compare` too when the CLI is built
+endif()

@@ -4,15 +4,27 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
 
-# Every .cpp here but main.cpp: a new subcommand is a new file (plus its line in commands.cpp).
-file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM _cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(flatarm_cli_lib STATIC ${_cli_sources})
+# A new subcommand is a new file here plus its line in commands.cpp.
+add_library(flatarm_cli_lib STATIC
+  commands.cpp
+  run.cpp
+  number.cpp
+  csv.cpp
+  output_file.cpp
+  params_io.cpp
+  params_command.cpp
+  plan_options.cpp
+  limit_options.cpp
+  plan_limits.cpp
+  plan_command.cpp
+  simulate_command.cpp
+  compare_command.cpp)
 target_include_directories(flatarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flatarm_cli_lib
   PUBLIC flatarm::flatarm CLI11::CLI11 Threads::Threads
-  PRIVATE tomlplusplus::tomlplusplus flatarm_warnings)
-target_link_libraries(flatarm_cli_lib PRIVATE flatarm_sim)  # flatarm simulate
+  PRIVATE tomlplusplus::tomlplusplus flatarm_warnings
+          flatarm::sim      # flatarm simulate
+          flatarm_compare)  # flatarm compare
 target_compile_definitions(flatarm_cli_lib PUBLIC FLATARM_VERSION="${PROJECT_VERSION}")
 
 add_executable(flatarm_cli main.cpp)

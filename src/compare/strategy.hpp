@@ -42,7 +42,7 @@ struct Gains {
 Gains place_poles(const Parameters<double>& planner, double p_slow, double p_fast);
 
 /// The gains used by the study: kd = 0 and the slow pole at half the clamped link mode (see
-/// the .cpp and docs/sections/compare.md for why).
+/// the .cpp and docs/comparison.md for why).
 Gains default_gains(const Parameters<double>& planner);
 
 /// The measured motor state the feedback uses (the paper assumes theta is measured).

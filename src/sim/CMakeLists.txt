@@ -11,5 +11,8 @@ add_library(flatarm_sim STATIC
   cvode_session.cpp
   simulate.cpp)
 add_library(flatarm::sim ALIAS flatarm_sim)
-target_link_libraries(flatarm_sim PUBLIC flatarm::flatarm PRIVATE SUNDIALS::cvode flatarm_warnings)
+set_target_properties(flatarm_sim PROPERTIES EXPORT_NAME sim)
+# SUNDIALS stays private, but a static library passes it on to the link: the installed package
+# finds it again (cmake/flatarmConfig.cmake.in).
+target_link_libraries(flatarm_sim PUBLIC flatarm::flatarm PRIVATE SUNDIALS::cvode $<BUILD_INTERFACE:flatarm_warnings>)
 target_compile_features(flatarm_sim PUBLIC cxx_std_17)

@@ -22,7 +22,7 @@ endfunction()
 flatarm_fuzz_replay(core)
 
 # The executable target is flatarm_cli (output name `flatarm`); `flatarm` is the core library.
-if(TARGET flatarm_cli AND TARGET flatarm_cli_lib)
+if(FLATARM_BUILD_CLI)
   flatarm_fuzz_replay(params flatarm_cli_lib)
   flatarm_fuzz_replay(cli flatarm_cli_lib)
 

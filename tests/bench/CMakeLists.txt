@@ -4,10 +4,10 @@ target_link_libraries(test_batch PRIVATE flatarm_test_support flatarm_alloc_coun
 gtest_discover_tests(test_batch PROPERTIES LABELS bench)
 
 # The bench's --quick run writes complete JSON with finite numbers (no timing thresholds).
-# Without the simulator library (FLATARM_BUILD_CLI=OFF) its two figures may be null.
+# Without the simulator (FLATARM_BUILD_SIM=OFF) its two simulator figures may be null.
 if(FLATARM_BUILD_BENCH)
   set(_nullable "")
-  if(NOT TARGET flatarm_sim)
+  if(NOT FLATARM_BUILD_SIM)
     set(_nullable "simulate_paper_ms,simulate_paper_steps")
   endif()
   add_test(NAME bench.quick_json

@@ -1,8 +1,4 @@
 # The C API: same numbers as the C++ generator, bad input rejected, and usable from C.
-if(NOT TARGET flatarm_c)
-  return()  # built with FLATARM_BUILD_CLI=OFF: no src/capi
-endif()
-enable_language(C)
 
 add_executable(test_capi test_capi.cpp)
 target_link_libraries(test_capi PRIVATE flatarm::c flatarm_test_support flatarm_alloc_counter)

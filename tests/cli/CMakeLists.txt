@@ -1,8 +1,5 @@
 # Tests of the `flatarm` command line: in-process through flatarm::cli::run, and a few through
 # the real executable so that exit statuses and stdout are the real ones.
-if(NOT TARGET flatarm_cli_lib)
-  return()
-endif()
 
 # run_cli() and parse_csv() (cli_test.hpp) for any area that tests a subcommand in-process.
 add_library(flatarm_cli_test_support INTERFACE)

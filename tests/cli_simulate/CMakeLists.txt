@@ -1,7 +1,4 @@
 # `flatarm simulate`: in-process through flatarm::cli::run, and the real executable's statuses.
-if(NOT TARGET flatarm_cli_lib)
-  return()
-endif()
 
 add_executable(test_cli_simulate test_simulate.cpp)
 target_include_directories(test_cli_simulate PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)

@@ -1,6 +1,4 @@
-if(NOT TARGET flatarm_compare)
-  return()
-endif()
+# The comparison study (src/compare): shapers, metrics, strategies on the plant; `flatarm compare`.
 foreach(_name shaper metrics strategies)
   add_executable(test_compare_${_name} test_${_name}.cpp)
   target_link_libraries(test_compare_${_name} PRIVATE flatarm_compare flatarm_test_support)
@@ -8,7 +6,7 @@ foreach(_name shaper metrics strategies)
 endforeach()
 
 # `flatarm compare` in-process (needs the CLI's test helpers).
-if(TARGET flatarm_cli_test_support)
+if(FLATARM_BUILD_CLI)
   add_executable(test_compare_cli test_cli.cpp)
   target_link_libraries(test_compare_cli PRIVATE flatarm_cli_test_support)
   gtest_discover_tests(test_compare_cli PROPERTIES LABELS compare)

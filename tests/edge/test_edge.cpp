@@ -1,7 +1,7 @@
 // Numerical edge cases, float and double: very long moves (1e5 s), moves that start late
 // (t1 = 1e5 s, where float time has a 7.8 ms resolution), very short moves (1 ms), and large
 // moves (several rad, where sin and cos of y matter). The float bounds tested here are the ones
-// documented in docs/sections/hardening.md ("Float precision").
+// documented in docs/hardening.md ("Float precision").
 
 #include <gtest/gtest.h>
 

@@ -109,7 +109,7 @@ TEST(MinTime, ThePapersMoveUnder15V) {
   const MinTime<double> mt = min_time_rest_to_rest(Parameters<double>::table1(), 0.0, 0.06, lim);
   ASSERT_TRUE(mt.ok());
   EXPECT_EQ(mt.limiting, Quantity::Voltage);
-  // Measured: 0.1453 s (docs/sections/planning.md); the bracket is within 0.5 %.
+  // Measured: 0.1453 s (docs/planning.md); the bracket is within 0.5 %.
   EXPECT_NEAR(mt.duration, 0.1453, 0.002);
   EXPECT_LT(mt.evaluations, 60);
 }

@@ -1,6 +1,4 @@
-# Replanning checked in the CVODE plant (needs flatarm::sim, built with FLATARM_BUILD_CLI).
-if(TARGET flatarm::sim)
-  add_executable(test_planning_sim_replan test_replan_sim.cpp)
-  target_link_libraries(test_planning_sim_replan PRIVATE flatarm_test_support flatarm::sim)
-  gtest_discover_tests(test_planning_sim_replan PROPERTIES LABELS planning)
-endif()
+# Replanning checked in the CVODE plant (flatarm::sim).
+add_executable(test_planning_sim_replan test_replan_sim.cpp)
+target_link_libraries(test_planning_sim_replan PRIVATE flatarm_test_support flatarm::sim)
+gtest_discover_tests(test_planning_sim_replan PROPERTIES LABELS planning)

@@ -91,7 +91,7 @@ TEST(OpenLoop, JustEnoughFrictionStillHoldsAndJustTooLittleSlips) {
 TEST(OpenLoop, Fig6WithSmoothedFrictionTheMotorCreeps) {
   // The paper's "still above 0.5 rad after 5 minutes" is what a smoothed Coulomb term gives:
   // fc tanh(theta'/v) has no static friction, so the gravity load makes the motor creep.
-  // Measured: v = 0.03 rad/s gives theta(10 s) = 0.9686 (0.361 at 300 s, docs/sections/sim.md).
+  // Measured: v = 0.03 rad/s gives theta(10 s) = 0.9686 (0.361 at 300 s, docs/simulator.md).
   Options o;
   o.tanh_velocity = 0.03;
   o.method = Method::Bdf;
