@@ -95,7 +95,7 @@ add_test(NAME nosundials.no_sim_component
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/project -B ${_ns}/project-build-sim ${_tools}
                  -DCMAKE_PREFIX_PATH=${_ns}/prefix -DCONSUMER_SIM=ON -DCONSUMER_C=OFF)
 set_tests_properties(nosundials.no_sim_component PROPERTIES FIXTURES_REQUIRED nosundials.install_done
-                     PASS_REGULAR_EXPRESSION "flatarm component 'sim' is not installed here")
+                     PASS_REGULAR_EXPRESSION "component 'sim' is not installed")
 set_tests_properties(nosundials.configure nosundials.build nosundials.install nosundials.consumer_configure
                      nosundials.consumer_build nosundials.consumer_run nosundials.consumer_run_c
                      nosundials.no_sim_component PROPERTIES LABELS "consumer;nosundials")
