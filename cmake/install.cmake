@@ -30,7 +30,8 @@ if(FLATARM_BUILD_CAPI)
 
   # pkg-config for C and plain-Makefile builds. Relocatable: the prefix is found from the .pc's
   # own place, so `cmake --install --prefix DIR` anywhere works. The library is C++ built without
-  # exceptions and RTTI and calls nothing of libstdc++: a C link needs only libm (sin, cos).
+  # exceptions and RTTI; a Release build calls nothing in libstdc++, but one with
+  # _GLIBCXX_ASSERTIONS (the sanitize preset) does, so a C link names it, and libm for sin, cos.
   set(_pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   file(RELATIVE_PATH FLATARM_PC_PREFIX_FROM_PCFILEDIR /_/${_pc_dir} /_)
   string(REGEX REPLACE "/$" "" FLATARM_PC_PREFIX_FROM_PCFILEDIR "${FLATARM_PC_PREFIX_FROM_PCFILEDIR}")
