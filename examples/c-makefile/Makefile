@@ -17,6 +17,7 @@ CFLAGS ?= -O2
 CFLAGS += -std=c99 -Wall -Wextra -Wpedantic -Werror
 
 $(OUT)/move: $(SRC_DIR)/move.c
+	@mkdir -p $(OUT)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(FLATARM_CFLAGS) -o $@ $< $(LDFLAGS) $(FLATARM_LIBS)
 
 clean:

@@ -52,7 +52,6 @@ if(FLATARM_BUILD_CAPI)
   find_program(FLATARM_PKG_CONFIG pkg-config)
   if(FLATARM_MAKE AND FLATARM_PKG_CONFIG)
     set(_make_out ${CMAKE_CURRENT_BINARY_DIR}/make-build)
-    file(MAKE_DIRECTORY ${_make_out})
     add_test(NAME consumer.make
              COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${_prefix}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
                      ${FLATARM_MAKE} -B -f ${PROJECT_SOURCE_DIR}/examples/c-makefile/Makefile OUT=${_make_out}
