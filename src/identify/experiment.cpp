@@ -1,0 +1,96 @@
+// The excitation. Blocks of full-voltage bangs, +A for T, -A for 2T, +A for T, then a rest at
+// 0 V: the voltage jumps excite the link mode and accelerate the motor hard (Jh), the bangs
+// make it slide both ways at two speeds (b apart from fc), and during the rests the motor
+// sticks while the link rings freely (JL, m against Ks). Each block is antisymmetric and
+// returns the motor to where it started, so nothing drifts on any plant whose friction and
+// gravity are symmetric about hanging down; T is short enough that the fastest plant 30 %
+// off the nominal one still keeps the link within +-pi/2.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "identify.hpp"
+
+namespace flatarm::identify {
+
+namespace {
+
+/// The amplifier limit the excitation keeps to (the only place this module reads it).
+double voltage_limit(const Parameters<double>& p) { return p.vmax; }
+
+/// Motor torque per volt at standstill, G = eta_g eta_m Kg Km / Rm.
+double torque_per_volt(const Parameters<double>& p) { return p.eta_g * p.eta_m * p.Kg * p.Km / p.Rm; }
+
+/// Voltage at which Coulomb friction 30 % above the nominal just breaks away.
+double breakaway_worst(const Parameters<double>& p) { return 1.3 * p.fc / torque_per_volt(p); }
+
+struct Block {
+  double level;  ///< A [V], signed: the first bang's direction
+  double half;   ///< T [s]
+};
+
+struct Pattern {
+  Block blocks[4];
+  double rest;
+  double period() const {
+    double s = 0;
+    for (const Block& b : blocks) s += 4 * b.half + rest;
+    return s;
+  }
+};
+
+Pattern pattern(const Parameters<double>& p) {
+  const double vmax = voltage_limit(p);
+  const double high = vmax, low = 0.5 * (vmax + breakaway_worst(p));
+  // T from the steady speed of the fastest plant (fc and b 30 % low): it travels at most
+  // 0.8 rad in T.
+  const double G = torque_per_volt(p), k = p.Kg * p.Km;
+  auto half = [&](double A) {
+    const double w = (G * A - 0.7 * p.fc) / (0.7 * p.b + G * k);
+    return std::fmin(0.5, std::fmax(0.05, 0.8 / w));
+  };
+  return {{{high, half(high)}, {low, half(low)}, {-high, half(high)}, {-low, half(low)}}, 0.3};
+}
+
+}  // namespace
+
+double experiment_voltage(const Parameters<double>& nominal, double t) {
+  const Pattern pat = pattern(nominal);
+  double s = std::fmod(std::fmax(t, 0.0), pat.period());
+  for (const Block& b : pat.blocks) {
+    if (s < b.half) return b.level;
+    if (s < 3 * b.half) return -b.level;
+    if (s < 4 * b.half) return b.level;
+    if (s < 4 * b.half + pat.rest) return 0.0;
+    s -= 4 * b.half + pat.rest;
+  }
+  return 0.0;
+}
+
+bool design_experiment(const Parameters<double>& nominal, double duration, double rate,
+                       std::vector<double>& t, std::vector<double>& voltage, std::string& error) {
+  if (!(duration > 0) || !std::isfinite(duration) || duration > 3600) {
+    error = "--duration must be in (0, 3600] s";
+    return false;
+  }
+  if (!(rate >= 100) || !std::isfinite(rate) || rate > 1e6) {
+    error = "--rate must be in [100, 1e6] Hz (the filter needs several samples per 4 ms)";
+    return false;
+  }
+  if (!(voltage_limit(nominal) > 1.05 * breakaway_worst(nominal))) {
+    error = "vmax = " + std::to_string(voltage_limit(nominal)) +
+            " V cannot make the motor slide when fc is 30 % above nominal (needs > " +
+            std::to_string(1.05 * breakaway_worst(nominal)) + " V)";
+    return false;
+  }
+  const auto n = static_cast<std::size_t>(std::ceil(duration * rate - 1e-9));
+  t.resize(n);
+  voltage.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = static_cast<double>(i) / rate;
+    voltage[i] = experiment_voltage(nominal, t[i]);
+  }
+  return true;
+}
+
+}  // namespace flatarm::identify
