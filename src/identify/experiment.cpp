@@ -43,11 +43,11 @@ Pattern pattern(const Parameters<double>& p) {
   const double vmax = voltage_limit(p);
   const double high = vmax, low = 0.5 * (vmax + breakaway_worst(p));
   // T from the steady speed of the fastest plant (fc and b 30 % low): it travels at most
-  // 0.8 rad in T.
+  // 0.45 rad in T.
   const double G = torque_per_volt(p), k = p.Kg * p.Km;
   auto half = [&](double A) {
     const double w = (G * A - 0.7 * p.fc) / (0.7 * p.b + G * k);
-    return std::fmin(0.5, std::fmax(0.05, 0.8 / w));
+    return std::fmin(0.5, std::fmax(0.05, 0.45 / w));
   };
   return {{{high, half(high)}, {low, half(low)}, {-high, half(high)}, {-low, half(low)}}, 0.3};
 }
