@@ -1,0 +1,224 @@
+// `flatarm identify`: the excitation to record (--experiment), or the arm's Ks, JL, m, Jh, b
+// and fc estimated from a recording of it, written as a parameter file for --params.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "command.hpp"
+#include "csv.hpp"
+#include "identify.hpp"
+#include "number.hpp"
+#include "output_file.hpp"
+#include "params_io.hpp"
+#include "run.hpp"
+
+namespace flatarm::cli {
+
+namespace {
+
+struct IdentifyCommand {
+  std::string data;
+  bool experiment{false};
+  std::string duration;
+  std::string rate;
+  ParamSource source;
+  std::string output;
+  std::string plot;
+};
+
+std::string g(double v, int prec = 4) {
+  std::ostringstream os;
+  os.precision(prec);
+  os << v;
+  return os.str();
+}
+
+int fail(std::ostream& err, const std::string& message, int code = kExitUsage) {
+  err << "flatarm identify: " << message << "\n";
+  return code;
+}
+
+int run_experiment(const IdentifyCommand& cmd, const Parameters<double>& p, std::ostream& out,
+                   std::ostream& err) {
+  double duration = identify::kDefaultDuration, rate = identify::kDefaultRate;
+  if (!cmd.duration.empty() && !parse_finite(cmd.duration, duration))
+    return fail(err, "--duration: '" + cmd.duration + "' is not a finite number");
+  if (!cmd.rate.empty() && !parse_finite(cmd.rate, rate))
+    return fail(err, "--rate: '" + cmd.rate + "' is not a finite number");
+  std::vector<double> t, v;
+  std::string error;
+  if (!identify::design_experiment(p, duration, rate, t, v, error)) return fail(err, error);
+  Output sink(out);
+  if (!sink.open_file(cmd.output, "--output", error)) return fail(err, error);
+  const bool wrote = write_rows(
+      sink, "t,voltage", t.size(),
+      [&](CsvBuffer& csv, std::uint64_t k) {
+        csv.field(t[k]);
+        csv.field(v[k]);
+        csv.end_row();
+      },
+      1);
+  if (!wrote || !sink.commit(error)) return fail(err, error.empty() ? std::string("write failed") : error);
+  err << "flatarm identify: experiment of " << g(duration) << " s at " << g(rate) << " Hz (" << t.size()
+      << " samples), |V| <= " << g(p.vmax) << " V; apply each voltage until the next sample and record "
+      << "t,voltage,theta,alpha\n";
+  return kExitOk;
+}
+
+/// The parameter file: every key, the estimated ones preceded by their standard error.
+std::string parameter_file(const identify::Estimate& est, const std::string& data) {
+  std::string text = dump_toml(est.params);
+  for (std::size_t k = 0; k < identify::kEstimated.size(); ++k) {
+    const std::string key = std::string("\n") + field_name(identify::kEstimated[k]) + " = ";
+    const std::size_t at = text.find(key);
+    if (at == std::string::npos) continue;
+    const double v = est.value[k], se = est.std_error[k];
+    text.insert(at + 1, "# identified from " + data + ": standard error " + g(se, 3) + " (" +
+                            g(100 * se / std::fabs(v), 2) + " %)\n");
+  }
+  return text;
+}
+
+/// Measured against re-simulated theta and alpha, drawn by gnuplot into `path` (written to a
+/// temporary file first and renamed by the caller). False with a message.
+bool draw(const identify::Recording& r, const sim::Simulation& s, const std::string& png,
+          std::string& error) {
+  char dir[] = "/tmp/flatarm-identify-XXXXXX";
+  if (!mkdtemp(dir)) {
+    error = "--plot: cannot create a temporary directory";
+    return false;
+  }
+  const std::string csv = std::string(dir) + "/fit.csv", script = std::string(dir) + "/fit.gp";
+  {
+    std::ofstream f(csv);
+    f << "t,theta,theta_sim,alpha,alpha_sim\n";
+    for (std::size_t k = 0; k < r.size() && k < s.samples.size(); ++k)
+      f << r.t[k] << ',' << r.theta[k] << ',' << s.samples[k].x.theta << ',' << r.alpha[k] << ','
+        << s.samples[k].x.alpha << '\n';
+    std::ofstream gp(script);
+    gp << "set datafile separator ','\nset terminal pngcairo size 1200,800 font 'Sans,10'\n"
+       << "set output '" << png << "'\nset grid\nset multiplot layout 2,1 title 'measured and re-simulated "
+       << "with the identified parameters'\nset ylabel 'theta [rad]'\nplot '" << csv
+       << "' every ::1 using 1:2 with lines title 'measured', '' every ::1 using 1:3 with lines title "
+          "'simulated'\nset xlabel 't [s]'\nset ylabel 'alpha [rad]'\nplot '"
+       << csv
+       << "' every ::1 using 1:4 with lines title 'measured', '' every ::1 using 1:5 with lines title "
+          "'simulated'\nunset multiplot\n";
+    if (!f || !gp) error = "--plot: cannot write the temporary plot data";
+  }
+  const int rc =
+      error.empty() ? std::system(("gnuplot '" + script + "' >/dev/null 2>&1 </dev/null").c_str()) : -1;
+  std::remove(csv.c_str());
+  std::remove(script.c_str());
+  rmdir(dir);
+  if (!error.empty()) return false;
+  if (rc != 0) {
+    error = "--plot: gnuplot failed (is gnuplot with the pngcairo terminal installed?)";
+    return false;
+  }
+  return true;
+}
+
+int run_identify(const IdentifyCommand& cmd, const Parameters<double>& p, std::ostream& out,
+                 std::ostream& err) {
+  if (!cmd.duration.empty() || !cmd.rate.empty())
+    return fail(err, "--duration and --rate go with --experiment");
+  if (cmd.data.empty()) return fail(err, "expected a recording DATA.csv (or --experiment)");
+  std::string error;
+  if (!cmd.plot.empty() && cmd.plot == cmd.output) return fail(err, "--plot and --output name the same file");
+  Output sink(out);
+  if (!sink.open_file(cmd.output, "--output", error)) return fail(err, error);
+  identify::Recording r;
+  if (!identify::read_recording(cmd.data, r, error)) return fail(err, error);
+  identify::Estimate est;
+  if (!identify::estimate(r, p, est, error)) return fail(err, cmd.data + ": " + error);
+  const sim::Simulation s = identify::resimulate(r, est.params);
+  if (!s.ok()) return fail(err, "re-simulation failed: " + s.error->message, kExitInternal);
+  double eth = 0, eal = 0;
+  for (std::size_t k = 0; k < s.samples.size(); ++k) {
+    eth += std::pow(s.samples[k].x.theta - r.theta[k], 2);
+    eal += std::pow(s.samples[k].x.alpha - r.alpha[k], 2);
+  }
+  eth = std::sqrt(eth / double(s.samples.size()));
+  eal = std::sqrt(eal / double(s.samples.size()));
+
+  std::string png_temp;
+  if (!cmd.plot.empty()) {
+    png_temp = cmd.plot + ".tmp-" + std::to_string(getpid());
+    if (!draw(r, s, png_temp, error)) {
+      std::remove(png_temp.c_str());
+      return fail(err, error, kExitInternal);
+    }
+  }
+  const std::string text = parameter_file(est, cmd.data);
+  if (!sink.write(text.data(), text.size()) || !sink.commit(error)) {
+    if (!png_temp.empty()) std::remove(png_temp.c_str());
+    return fail(err, error.empty() ? std::string("write failed") : error);
+  }
+  if (!png_temp.empty() && std::rename(png_temp.c_str(), cmd.plot.c_str()) != 0) {
+    std::remove(png_temp.c_str());
+    return fail(err, "--plot: cannot rename the plot into " + cmd.plot, kExitInternal);
+  }
+
+  const identify::FitSummary& f = est.fit;
+  const std::string pre = "flatarm identify: ";
+  err << pre << f.samples << " samples; " << f.edge << " within a filter window of either end; link equation "
+      << f.link_rows << " rows (Gaussian filter sigma " << g(f.filter_sigma_link * 1e3)
+      << " ms); motor equation " << f.motor_rows << " rows while sliding (" << f.motor_positive
+      << " forward, " << f.motor_negative << " backward; sigma " << g(f.filter_sigma * 1e3) << " ms), "
+      << f.motor_stuck
+      << " left out: the motor at rest or reversing within the window (static friction unknown)\n";
+  for (std::size_t k = 0; k < identify::kEstimated.size(); ++k)
+    err << pre << field_name(identify::kEstimated[k]) << " = " << g(est.value[k], 6) << " +- "
+        << g(est.std_error[k], 2) << " (nominal " << g(field_value(p, identify::kEstimated[k]), 6) << ")\n";
+  err << pre << "equation residuals RMS: motor " << g(f.motor_rms, 3) << " N m (of " << g(f.motor_scale, 3)
+      << " N m driving torque), link " << g(f.link_rms, 3) << " N m (of " << g(f.link_scale, 3)
+      << " N m spring torque); condition numbers " << g(f.condition, 3) << " (motor), "
+      << g(f.condition_link, 3) << " (link); " << f.iv_passes << " instrumental-variable passes\n";
+  err << pre << "re-simulated with the estimates: RMS error theta " << g(eth, 3) << " rad, alpha "
+      << g(eal, 3) << " rad; estimate " << g(f.seconds, 3) << " s\n";
+  return kExitOk;
+}
+
+int run(const IdentifyCommand& cmd, std::ostream& out, std::ostream& err) {
+  Parameters<double> p;
+  std::string error;
+  if (!load_parameters(cmd.source, p, error) || !(error = check_parameters(p)).empty())
+    return fail(err, error);
+  if (cmd.experiment) {
+    if (!cmd.data.empty()) return fail(err, "--experiment takes no recording (got '" + cmd.data + "')");
+    if (!cmd.plot.empty()) return fail(err, "--plot goes with a recording, not --experiment");
+    return run_experiment(cmd, p, out, err);
+  }
+  return run_identify(cmd, p, out, err);
+}
+
+}  // namespace
+
+void add_identify_command(CLI::App& app, Commands& commands) {
+  auto cmd = std::make_shared<IdentifyCommand>();
+  CLI::App* sub = app.add_subcommand(
+      "identify",
+      "write the identification experiment (--experiment), or estimate Ks, JL, m, Jh, b, fc "
+      "from a recording of it as a parameter file for --params");
+  sub->add_option("DATA", cmd->data, "recording: CSV with columns t,voltage,theta,alpha (SI units)")
+      ->type_name("DATA.csv");
+  sub->add_flag("--experiment", cmd->experiment, "write the excitation t,voltage (CSV) instead");
+  sub->add_option("--duration", cmd->duration, "experiment length [s] (default 12)")->type_name("S");
+  sub->add_option("--rate", cmd->rate, "experiment sample rate [Hz] (default 1000)")->type_name("HZ");
+  add_param_options(*sub, cmd->source);
+  add_output_option(*sub, cmd->output);
+  sub->add_option("--plot", cmd->plot, "draw measured and re-simulated theta, alpha (PNG, gnuplot)")
+      ->type_name("FILE.png")
+      ->check(non_empty_path());
+  commands.add(sub, [cmd](std::ostream& out, std::ostream& err) { return run(*cmd, out, err); });
+}
+
+}  // namespace flatarm::cli

@@ -1,0 +1,141 @@
+// Recovery of known parameters from recordings the CVODE plant makes with the excitation:
+// exact data (the method's own error), 4096-count encoders at 1 kHz on plants up to 30 % off,
+// the same data stored as float, a non-uniform time grid; and the excitation's bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "simulated.hpp"
+
+namespace flatarm::identify::testing {
+namespace {
+
+void expect_recovered(const Estimate& e, const Parameters<double>& plant, double tight, double loose) {
+  for (std::size_t k = 0; k < kEstimated.size(); ++k) {
+    const double truth = field_value(plant, kEstimated[k]);
+    const double tol = k < 3 ? tight : loose;  // Ks, JL, m; then Jh, b, fc
+    EXPECT_NEAR(e.value[k] / truth, 1.0, tol)
+        << field_name(kEstimated[k]) << " = " << e.value[k] << ", plant " << truth;
+    EXPECT_GT(e.std_error[k], 0.0);
+    const double written = field_value(e.params, kEstimated[k]);
+    EXPECT_EQ(written, e.value[k]);
+  }
+  EXPECT_EQ(e.params.h, Parameters<double>{}.h);  // kept from the nominal file
+  EXPECT_EQ(e.params.Km, Parameters<double>{}.Km);
+}
+
+TEST(IdentifyEstimate, ExactDataRecoversThePlantToTheMethodsPrecision) {
+  const Parameters<double> nominal;
+  const double e[6] = {0.2, -0.15, 0.1, 0.25, -0.2, 0.1};
+  const Parameters<double> plant = perturbed(nominal, e);
+  const Recording r = simulated_recording(nominal, plant, 6.0, 1000, 0.0);
+  Estimate est;
+  std::string error;
+  ASSERT_TRUE(estimate(r, nominal, est, error)) << error;
+  expect_recovered(est, plant, 1e-4, 1e-4);
+}
+
+struct Case {
+  double e[6];
+};
+
+class QuantizedPlants : public ::testing::TestWithParam<Case> {};
+
+// Ks, JL and m within 1 %; Jh, b and fc within 5 % (the targets), from the default experiment.
+TEST_P(QuantizedPlants, TargetsMet) {
+  const Parameters<double> nominal;
+  const Parameters<double> plant = perturbed(nominal, GetParam().e);
+  const Recording r = simulated_recording(nominal, plant, kDefaultDuration);
+  Estimate est;
+  std::string error;
+  ASSERT_TRUE(estimate(r, nominal, est, error)) << error;
+  expect_recovered(est, plant, 0.01, 0.05);
+  EXPECT_GT(est.fit.motor_positive, 0u);
+  EXPECT_GT(est.fit.motor_negative, 0u);
+  EXPECT_LT(est.fit.motor_rows, est.fit.link_rows);  // stuck phases are left out
+}
+
+INSTANTIATE_TEST_SUITE_P(Identify, QuantizedPlants,
+                         ::testing::Values(Case{{0.3, -0.3, 0.3, -0.3, 0.3, -0.3}},
+                                           Case{{-0.3, 0.3, -0.3, 0.3, -0.3, 0.3}},
+                                           Case{{-0.2, 0.1, 0.25, -0.15, 0.3, 0.3}}),
+                         [](const auto& info) { return "plant" + std::to_string(info.index); });
+
+// The same recording written in single precision (a float logger): the targets still hold.
+TEST(IdentifyEstimate, FloatRecording) {
+  const Parameters<double> nominal;
+  const double e[6] = {0.2, -0.3, -0.1, 0.3, -0.3, -0.3};
+  const Parameters<double> plant = perturbed(nominal, e);
+  Recording r = simulated_recording(nominal, plant, kDefaultDuration);
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    r.t[k] = static_cast<float>(r.t[k]);
+    r.voltage[k] = static_cast<float>(r.voltage[k]);
+    r.theta[k] = static_cast<float>(r.theta[k]);
+    r.alpha[k] = static_cast<float>(r.alpha[k]);
+  }
+  Estimate est;
+  std::string error;
+  ASSERT_TRUE(estimate(r, nominal, est, error)) << error;
+  expect_recovered(est, plant, 0.01, 0.05);
+}
+
+// Samples jittered by up to +-0.3 ms around the 1 kHz grid (exact angles, the voltage held
+// from each sample): the filter integrates over the actual spacing.
+TEST(IdentifyEstimate, NonUniformTime) {
+  const Parameters<double> nominal;
+  Recording grid;
+  std::string error;
+  ASSERT_TRUE(design_experiment(nominal, 6.0, 1000, grid.t, grid.voltage, error)) << error;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-3e-4, 3e-4);
+  for (std::size_t k = 1; k + 1 < grid.size(); ++k) grid.t[k] += jitter(rng);
+  const double e[6] = {-0.1, 0.2, 0.1, -0.2, 0.1, 0.2};
+  const Parameters<double> plant = perturbed(nominal, e);
+  sim::Options opt;
+  opt.output_times = grid.t;
+  const sim::Simulation s = sim::simulate(plant, recorded_voltage(grid), {}, 0.0, grid.t.back(), opt);
+  ASSERT_TRUE(s.ok()) << s.error->message;
+  for (const sim::SimSample& q : s.samples) grid.theta.push_back(q.x.theta), grid.alpha.push_back(q.x.alpha);
+  Estimate est;
+  ASSERT_TRUE(estimate(grid, nominal, est, error)) << error;
+  expect_recovered(est, plant, 0.01, 0.05);
+}
+
+// |V| <= vmax, the motor slides both ways, and the link stays within pi/2 of its start on the
+// nominal plant and on the fastest and slowest plants 30 % off.
+TEST(IdentifyExperiment, BoundsOnNominalAndOffPlants) {
+  const Parameters<double> nominal;
+  const double corners[][6] = {{0, 0, 0, 0, 0, 0},
+                               {-0.3, -0.3, -0.3, -0.3, -0.3, -0.3},
+                               {0.3, 0.3, 0.3, 0.3, 0.3, 0.3},
+                               {-0.3, 0.3, -0.3, -0.3, -0.3, -0.3}};
+  for (const auto& e : corners) {
+    const Recording r = simulated_recording(nominal, perturbed(nominal, e), kDefaultDuration, 1000, 0.0);
+    double ymax = 0, vmax = 0, thmin = 0, thmax = 0;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      ymax = std::fmax(ymax, std::fabs(r.theta[k] + r.alpha[k]));
+      vmax = std::fmax(vmax, std::fabs(r.voltage[k]));
+      thmin = std::fmin(thmin, r.theta[k]);
+      thmax = std::fmax(thmax, r.theta[k]);
+    }
+    EXPECT_LT(ymax, 3.14159265358979 / 2) << "plant Ks " << e[0];
+    EXPECT_LE(vmax, nominal.vmax);
+    EXPECT_GT(thmax, 0.1);
+    EXPECT_LT(thmin, -0.1);
+  }
+}
+
+TEST(IdentifyExperiment, RejectsUnusableSettings) {
+  Parameters<double> p;
+  std::vector<double> t, v;
+  std::string error;
+  EXPECT_FALSE(design_experiment(p, 0.0, 1000, t, v, error));
+  EXPECT_FALSE(design_experiment(p, 10.0, 10, t, v, error));
+  p.vmax = 8;  // below what fc needs to break away
+  EXPECT_FALSE(design_experiment(p, 10.0, 1000, t, v, error));
+  EXPECT_NE(error.find("vmax"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace flatarm::identify::testing
