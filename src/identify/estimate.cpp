@@ -58,26 +58,65 @@ Filtered filter(const Recording& r, double sigma) {
   std::vector<double> y(n), sy(n);
   for (std::size_t k = 0; k < n; ++k) y[k] = r.theta[k] + r.alpha[k], sy[k] = std::sin(y[k]);
   const double c0 = 1 / (sigma * std::sqrt(2 * kPi)), s2 = sigma * sigma;
+  // On a uniform grid (the usual case) the kernel samples are the same for every row.
+  const double step = (r.t[n - 1] - r.t[0]) / double(n - 1);
+  bool uniform = true;
+  for (std::size_t k = 0; k + 1 < n && uniform; ++k)
+    uniform = std::fabs(r.t[k + 1] - r.t[k] - step) <= 1e-9 * step;
+  std::vector<double> k0, k1, k2, kv;
+  std::size_t K = 0;
+  if (uniform) {
+    K = static_cast<std::size_t>(std::floor(H / step + 1e-9));
+    for (std::size_t jj = 0; jj <= 2 * K; ++jj) {
+      const double u = (double(K) - double(jj)) * step;  // t_i - t_j for j = i - K + jj
+      const double w = (jj == 0 || jj == 2 * K) ? 0.5 * step : step;
+      const double g0 = c0 * std::exp(-0.5 * u * u / s2);
+      k0.push_back(w * g0);
+      k1.push_back(w * -u / s2 * g0);
+      k2.push_back(w * (u * u / (s2 * s2) - 1 / s2) * g0);
+      kv.push_back(jj < 2 * K ? phi(u / sigma) - phi((u - step) / sigma) : 0.0);
+    }
+  }
   std::size_t lo = 0, hi = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double ti = r.t[i];
     if (ti - H < r.t[0] || ti + H > r.t[n - 1]) continue;
-    while (r.t[lo] < ti - H) ++lo;
-    while (hi + 1 < n && r.t[hi + 1] <= ti + H) ++hi;
     double a1 = 0, a2 = 0, al = 0, b2 = 0, sn = 0, V = 0;
-    for (std::size_t j = lo; j <= hi; ++j) {
-      const double u = ti - r.t[j];
-      const double w = 0.5 * (r.t[std::min(j + 1, hi)] - r.t[j > lo ? j - 1 : lo]);
-      const double g0 = c0 * std::exp(-0.5 * u * u / s2);
-      // d/dt (g * x)(t) = (g' * x)(t), g' the derivative in its argument u = t - s.
-      const double g1 = -u / s2 * g0, g2 = (u * u / (s2 * s2) - 1 / s2) * g0;
-      // Differences from the centre sample: the truncated kernels see no offset.
-      a1 += w * g1 * (r.theta[j] - r.theta[i]);
-      a2 += w * g2 * (r.theta[j] - r.theta[i]);
-      b2 += w * g2 * (y[j] - y[i]);
-      al += w * g0 * r.alpha[j];
-      sn += w * g0 * sy[j];
-      if (j < hi) V += r.voltage[j] * (phi((ti - r.t[j]) / sigma) - phi((ti - r.t[j + 1]) / sigma));
+    if (uniform) {
+      if (i < K || i + K >= n) continue;
+      const std::size_t j0 = i - K;
+      for (std::size_t jj = 0; jj <= 2 * K; ++jj) {
+        const std::size_t j = j0 + jj;
+        const double dth = r.theta[j] - r.theta[i];
+        a1 += k1[jj] * dth;
+        a2 += k2[jj] * dth;
+        b2 += k2[jj] * (y[j] - y[i]);
+        al += k0[jj] * r.alpha[j];
+        sn += k0[jj] * sy[j];
+        V += kv[jj] * r.voltage[j];
+      }
+    } else {
+      while (r.t[lo] < ti - H) ++lo;
+      while (hi + 1 < n && r.t[hi + 1] <= ti + H) ++hi;
+      double upper = phi((ti - r.t[lo]) / sigma);
+      for (std::size_t j = lo; j <= hi; ++j) {
+        const double u = ti - r.t[j];
+        const double w = 0.5 * (r.t[std::min(j + 1, hi)] - r.t[j > lo ? j - 1 : lo]);
+        const double g0 = c0 * std::exp(-0.5 * u * u / s2);
+        // d/dt (g * x)(t) = (g' * x)(t), g' the derivative in its argument u = t - s.
+        const double g1 = -u / s2 * g0, g2 = (u * u / (s2 * s2) - 1 / s2) * g0;
+        // Differences from the centre sample: the truncated kernels see no offset.
+        a1 += w * g1 * (r.theta[j] - r.theta[i]);
+        a2 += w * g2 * (r.theta[j] - r.theta[i]);
+        b2 += w * g2 * (y[j] - y[i]);
+        al += w * g0 * r.alpha[j];
+        sn += w * g0 * sy[j];
+        if (j < hi) {
+          const double lower = phi((ti - r.t[j + 1]) / sigma);
+          V += r.voltage[j] * (upper - lower);
+          upper = lower;
+        }
+      }
     }
     f.idx.push_back(i);
     f.th1.push_back(a1);
