@@ -1,6 +1,7 @@
 // Measures the targets: parameter errors on plants up to 30 % off, the residual vibration of
 // the 0.5 s move planned with the identified parameters, and the time an estimate takes.
 // Not a test (prints a table): `identify_study [DURATION]`.
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -24,8 +25,39 @@ double residual(const Parameters<double>& planner, const Parameters<double>& pla
 }
 }  // namespace
 
+/// `flat` on the study's three moves: residual / max error, planner `planner`, plant `plant`.
+void table_row(const char* label, const Parameters<double>& planner, const Parameters<double>& plant) {
+  std::printf("| %s |", label);
+  for (const char* name : {"paper", "fast", "large"}) {
+    compare::Move mv;
+    compare::find_move(name, mv);
+    const compare::Strategy s(compare::StrategyKind::Flat, planner, mv, compare::default_gains(planner));
+    compare::RunOptions opt;
+    const compare::Trace tr = compare::simulate(s, plant, mv.y1, s.end_time() + opt.window, opt);
+    const compare::Metrics m = compare::measure(tr, s.end_time(), mv.y2);
+    std::printf(" %.1e / %.1e |", m.residual, m.max_error);
+  }
+  std::printf("\n");
+}
+
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : kDefaultDuration;
+  if (argc > 3) {  // identify_study DURATION 0 table: the README row
+    const Parameters<double> nominal;
+    std::printf("| plant, planner | paper | fast | large |\n|---|---:|---:|---:|\n");
+    table_row("Table 1, exact", nominal, nominal);
+    for (const auto& e :
+         {std::array<double, 6>{0, 0, 0, 0, 0, 0}, std::array<double, 6>{0.3, -0.3, 0.3, -0.3, 0.3, -0.3}}) {
+      const double ee[6] = {e[0], e[1], e[2], e[3], e[4], e[5]};
+      const Parameters<double> plant = testing::perturbed(nominal, ee);
+      Estimate est;
+      std::string error;
+      if (!estimate(testing::simulated_recording(nominal, plant, duration), nominal, est, error)) return 1;
+      table_row(e[0] == 0 ? "Table 1, identified" : "30 % off, identified", est.params, plant);
+      if (e[0] != 0) table_row("30 % off, Table 1", nominal, plant);
+    }
+    return 0;
+  }
   const bool vib = argc > 2 ? std::atoi(argv[2]) != 0 : true;
   const Parameters<double> nominal;
   const double cases[][6] = {
