@@ -211,7 +211,7 @@ void add_identify_command(CLI::App& app, Commands& commands) {
   sub->add_option("DATA", cmd->data, "recording: CSV with columns t,voltage,theta,alpha (SI units)")
       ->type_name("DATA.csv");
   sub->add_flag("--experiment", cmd->experiment, "write the excitation t,voltage (CSV) instead");
-  sub->add_option("--duration", cmd->duration, "experiment length [s] (default 12)")->type_name("S");
+  sub->add_option("--duration", cmd->duration, "experiment length [s] (default 30)")->type_name("S");
   sub->add_option("--rate", cmd->rate, "experiment sample rate [Hz] (default 1000)")->type_name("HZ");
   add_param_options(*sub, cmd->source);
   add_output_option(*sub, cmd->output);
