@@ -54,8 +54,9 @@ inline constexpr std::size_t kMinSamples = 200;
 /// columns ignored). False with a message naming the problem (line and column).
 bool parse_recording(const std::string& text, const std::string& source, Recording& out, std::string& error);
 
-/// Reads and parses a file, refusing more than kMaxRecordingBytes.
-bool read_recording(const std::string& path, Recording& out, std::string& error);
+/// Reads and parses a file, refusing more than max_bytes (a device or pipe that never ends).
+bool read_recording(const std::string& path, Recording& out, std::string& error,
+                    std::size_t max_bytes = kMaxRecordingBytes);
 
 /// The recording's voltage as a simulator input, held between samples.
 sim::Input recorded_voltage(const Recording& r);

@@ -120,7 +120,7 @@ bool parse_recording(const std::string& text, const std::string& source, Recordi
   return true;
 }
 
-bool read_recording(const std::string& path, Recording& out, std::string& error) {
+bool read_recording(const std::string& path, Recording& out, std::string& error, std::size_t max_bytes) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) {
     error = path + ": cannot open for reading";
@@ -131,9 +131,10 @@ bool read_recording(const std::string& path, Recording& out, std::string& error)
   while (true) {
     const std::size_t got = std::fread(buf, 1, sizeof buf, f.get());
     if (got == 0) break;
-    if (text.size() + got > kMaxRecordingBytes) {
-      error = path + ": larger than " + std::to_string(kMaxRecordingBytes >> 20) +
-              " MiB (about 4 million samples); refusing to read further";
+    if (text.size() + got > max_bytes) {
+      error = path + ": larger than " + std::to_string(max_bytes) + " bytes (" +
+              std::to_string(max_bytes >> 20) + " MiB, about " + std::to_string(max_bytes / 64) +
+              " samples); refusing to read further";
       return false;
     }
     text.append(buf, got);

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -196,6 +198,32 @@ TEST_F(IdentifyCli, LinkNeverMoved) {
   EXPECT_NE(err.find("the link never moved"), std::string::npos) << err;
   EXPECT_NE(err.find("Ks, JL and m cannot be estimated"), std::string::npos) << err;
 }
+// An input that never ends (a device) or is too large: refused once the cap is read.
+TEST_F(IdentifyCli, EndlessInputIsCapped) {
+  Recording r;
+  std::string error;
+  EXPECT_FALSE(read_recording("/dev/zero", r, error, std::size_t(1) << 20));
+  EXPECT_NE(error.find("larger than 1048576 bytes"), std::string::npos) << error;
+  const std::string data = write("big.csv", csv(small_good()));
+  EXPECT_FALSE(read_recording(data, r, error, 1000));
+  EXPECT_NE(error.find("refusing to read further"), std::string::npos) << error;
+  EXPECT_TRUE(read_recording(data, r, error)) << error;
+}
+
+TEST_F(IdentifyCli, PlotIsWrittenWithTheParameterFile) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const Parameters<double> nominal;
+  const std::string data = write("rec.csv", csv(simulated_recording(nominal, nominal, 12.0)));
+  const auto r = test::run_cli({"identify", data, "--output", path("id.toml"), "--plot", path("fit.png")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_TRUE(fs::exists(path("fit.png")));
+  std::ifstream png(path("fit.png"), std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 3);  // no temporaries left
+}
+
 TEST_F(IdentifyCli, OptionMisuse) {
   EXPECT_EQ(test::run_cli({"identify"}).status, 2);
   EXPECT_EQ(test::run_cli({"identify", "--experiment", "x.csv"}).status, 2);
