@@ -11,3 +11,17 @@ if(TARGET flatarm_cli_test_support)
   target_link_libraries(test_identify_cli PRIVATE flatarm_identify flatarm_cli_test_support)
   gtest_discover_tests(test_identify_cli PROPERTIES LABELS identify)
 endif()
+
+# The real executable: the experiment on stdout; a bad recording gives status 2 and no stdout
+# (tests/cli/run_cli.cmake checks status, stdout, stderr and the line count).
+if(TARGET flatarm_cli)
+  function(identify_exe_test name args status lines stdout stderr)
+    add_test(NAME cli.exe.${name}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flatarm_cli> "-DARGS=${args}" -DSTATUS=${status}
+                     "-DSTDOUT=${stdout}" "-DSTDERR=${stderr}" "-DLINES=${lines}"
+                     -P ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
+    set_tests_properties(cli.exe.${name} PROPERTIES LABELS "cli;identify")
+  endfunction()
+  identify_exe_test(identify_experiment "identify|--experiment|--duration|1" 0 1001 "^t,voltage\n0,15\n0.001,15\n" "")
+  identify_exe_test(identify_missing_file "identify|/nonexistent/recording.csv" 2 0 "" "cannot open")
+endif()
