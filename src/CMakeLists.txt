@@ -4,6 +4,7 @@
 if(FLATARM_BUILD_SIM)
   add_subdirectory(sim)      # flatarm::sim: the CVODE reference plant
   add_subdirectory(compare)  # flatarm_compare: the comparison study (not installed)
+  add_subdirectory(identify) # flatarm_identify: parameters from a recorded experiment (not installed)
 endif()
 if(FLATARM_BUILD_CAPI)
   add_subdirectory(capi)     # flatarm::c: the C interface

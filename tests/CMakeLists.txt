@@ -40,4 +40,5 @@ if(FLATARM_BUILD_CLI)
 endif()
 if(FLATARM_BUILD_SIM)
   add_subdirectory(compare)  # the library; `flatarm compare` too when the CLI is built
+  add_subdirectory(identify) # the estimator; `flatarm identify` too when the CLI is built
 endif()

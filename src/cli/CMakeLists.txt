@@ -18,13 +18,15 @@ add_library(flatarm_cli_lib STATIC
   plan_limits.cpp
   plan_command.cpp
   simulate_command.cpp
-  compare_command.cpp)
+  compare_command.cpp
+  identify_command.cpp)
 target_include_directories(flatarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flatarm_cli_lib
   PUBLIC flatarm::flatarm CLI11::CLI11 Threads::Threads
   PRIVATE tomlplusplus::tomlplusplus flatarm_warnings
           flatarm::sim      # flatarm simulate
-          flatarm_compare)  # flatarm compare
+          flatarm_compare   # flatarm compare
+          flatarm_identify) # flatarm identify
 target_compile_definitions(flatarm_cli_lib PUBLIC FLATARM_VERSION="${PROJECT_VERSION}")
 
 add_executable(flatarm_cli main.cpp)
