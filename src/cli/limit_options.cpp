@@ -3,11 +3,11 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "number.hpp"
+#include "text_file.hpp"
 
 namespace flatarm::cli {
 
@@ -85,11 +85,12 @@ bool parse_via(const std::string& text, const std::string& where, Via<double>& o
   const auto at = text.find('@');
   Via<double> v{};
   if (!parse_finite(trim(text.substr(0, at)), v.y)) {
-    error = where + ": '" + text + "': the position is not a finite number";
+    error = where + ": '" + shown_text(text) + "': the position " + number_problem(trim(text.substr(0, at)));
     return false;
   }
   if (at != std::string::npos && !parse_finite(trim(text.substr(at + 1)), v.t)) {
-    error = where + ": '" + text + "': the time after '@' is not a finite number";
+    error = where + ": '" + shown_text(text) + "': the time after '@' " +
+            number_problem(trim(text.substr(at + 1)));
     return false;
   }
   out = v;
@@ -104,17 +105,15 @@ bool resolve_vias(const LimitOptions& o, std::vector<Via<double>>& via, std::str
     out.push_back(v);
   }
   if (!o.waypoints.empty()) {
-    std::ifstream in(o.waypoints);
-    if (!in) {
-      error = "--waypoints: cannot read '" + o.waypoints + "'";
-      return false;
-    }
+    std::string file;
+    if (!read_text_file(o.waypoints, "--waypoints", file, error)) return false;
+    std::istringstream in(file);
     std::string line;
     for (int n = 1; std::getline(in, line); ++n) {
       const std::string text = trim(line.substr(0, line.find('#')));
       if (text.empty()) continue;
       Via<double> v{};
-      if (!parse_via(text, o.waypoints + ":" + std::to_string(n), v, error)) return false;
+      if (!parse_via(text, shown_text(o.waypoints, 200) + ":" + std::to_string(n), v, error)) return false;
       out.push_back(v);
     }
   }

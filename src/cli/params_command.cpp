@@ -26,10 +26,13 @@ int run_params(const ParamsCommand& cmd, std::ostream& out, std::ostream& err) {
   }
   const std::string text = dump_toml(p);
   Output sink(out);
-  if (!sink.open_file(cmd.output, "--output", error) || !sink.write(text.data(), text.size()) ||
-      !sink.commit(error)) {
+  if (!sink.open_file(cmd.output, "--output", error)) {
     err << "flatarm params: " << error << "\n";
     return kExitUsage;
+  }
+  if (!sink.write(text.data(), text.size()) || !sink.commit(error)) {
+    err << "flatarm params: " << error << "\n";
+    return kExitInternal;  // a resource failure (full disk, file-size limit), not bad input
   }
   return kExitOk;
 }

@@ -129,7 +129,8 @@ bool apply_set(std::string_view assignment, Parameters<double>& p, std::string& 
   }
   double value = 0;
   if (!parse_finite(assignment.substr(eq + 1), value)) {
-    error = "--set '" + shown + "': '" + std::string(assignment.substr(eq + 1)) + "' is not a finite number";
+    error = "--set '" + shown + "': '" + std::string(assignment.substr(eq + 1)) + "' " +
+            number_problem(assignment.substr(eq + 1));
     return false;
   }
   field_ref(p, field) = value;

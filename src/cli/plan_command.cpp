@@ -48,7 +48,7 @@ int run_plan(const PlanCommand& cmd, std::ostream& out, std::ostream& err) {
     write_samples<double>(plan, sink);
   if (!sink.commit(error)) {
     err << "flatarm plan: " << error << "\n";
-    return kExitUsage;
+    return kExitInternal;  // a resource failure (full disk, file-size limit), not bad input
   }
   err << prefix_lines("flatarm plan: ", plan.info);
   return kExitOk;

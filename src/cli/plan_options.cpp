@@ -17,7 +17,7 @@ namespace {
 
 bool parse_option(const char* option, const std::string& text, double& out, std::string& error) {
   if (parse_finite(text, out)) return true;
-  error = std::string(option) + ": '" + text + "' is not a finite number";
+  error = std::string(option) + ": '" + text + "' " + number_problem(text);
   return false;
 }
 
@@ -37,7 +37,7 @@ bool parse_jet(const char* option, const std::string& text, Generatord::Boundary
     if (!parse_finite(item, jet[count])) {
       error = std::string(option) + ": '" + std::string(item) + "'";
       if (item.size() != text.size()) error += " in '" + text + "'";
-      error += " is not a finite number";
+      error += " " + number_problem(item);
       return false;
     }
     ++count;

@@ -6,7 +6,9 @@
 
 namespace flatarm::cli {
 
-/// Exit statuses: 0 success (also --help), 2 bad input or output failure, 1 internal error.
+/// Exit statuses: 0 success (also --help); 2 bad input (including an output path that cannot
+/// be created); 1 a solver or resource failure (out of memory, a write failing for lack of
+/// space or a file-size limit) or an internal error.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitUsage = 2;

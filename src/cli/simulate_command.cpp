@@ -41,7 +41,7 @@ struct SimulateCommand {
 
 bool parse_option(const std::string& text, const char* option, double& out, std::string& error) {
   if (parse_finite(text, out)) return true;
-  error = std::string(option) + ": '" + text + "' is not a finite number";
+  error = std::string(option) + ": '" + text + "' " + number_problem(text);
   return false;
 }
 
@@ -54,7 +54,7 @@ bool parse_x0(const std::string& text, sim::PlantState& x, std::string& error) {
     const std::string part =
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (!parse_finite(part, value)) {
-      error = "--x0: '" + part + "' is not a finite number (expected THETA,THETA_DOT,ALPHA,ALPHA_DOT)";
+      error = "--x0: '" + part + "' " + number_problem(part) + " (expected THETA,THETA_DOT,ALPHA,ALPHA_DOT)";
       return false;
     }
     v.push_back(value);
