@@ -136,6 +136,7 @@ void ignore_file_size_signal() noexcept { ::signal(SIGXFSZ, SIG_IGN); }
 
 Output::~Output() {
   if (file_ != nullptr) std::fclose(file_);
+  if (spool_ != nullptr) std::fclose(spool_);
   if (!committed_) drop_temporary();
 }
 
@@ -208,10 +209,21 @@ bool Output::open_file(const std::string& path, const char* option, std::string&
   return true;
 }
 
+bool Output::spool_stdout(std::string& error) {
+  if (file_ != nullptr || spool_ != nullptr) return true;
+  spool_ = std::tmpfile();
+  if (spool_ == nullptr) {
+    error = std::string("cannot create a temporary file to hold the output: ") + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
 bool Output::write(const char* data, std::size_t size) noexcept {
   if (!ok_ || size == 0) return ok_;
-  if (file_ != nullptr) {
-    if (std::fwrite(data, 1, size, file_) != size) {
+  if (file_ != nullptr || spool_ != nullptr) {
+    std::FILE* f = file_ != nullptr ? file_ : spool_;
+    if (std::fwrite(data, 1, size, f) != size) {
       errno_ = errno;
       ok_ = false;
     }
@@ -223,6 +235,27 @@ bool Output::write(const char* data, std::size_t size) noexcept {
 }
 
 bool Output::commit(std::string& error) {
+  if (spool_ != nullptr) {
+    if (ok_ && (std::fflush(spool_) != 0 || std::fseek(spool_, 0, SEEK_SET) != 0)) {
+      errno_ = errno;
+      ok_ = false;
+    }
+    std::vector<char> chunk(std::size_t(1) << 20);
+    while (ok_) {
+      const std::size_t n = std::fread(chunk.data(), 1, chunk.size(), spool_);
+      if (n > 0) stream_->write(chunk.data(), static_cast<std::streamsize>(n));
+      if (!*stream_) ok_ = false;
+      if (n < chunk.size()) break;
+    }
+    if (ok_ && std::ferror(spool_)) ok_ = false;
+    std::fclose(spool_);
+    spool_ = nullptr;
+    if (!ok_) {
+      error = "cannot write to standard output" +
+              (errno_ != 0 ? std::string(" (temporary file: ") + std::strerror(errno_) + ")" : std::string());
+      return false;
+    }
+  }
   if (file_ == nullptr) {
     if (ok_) stream_->flush();
     if (!ok_ || !*stream_) {

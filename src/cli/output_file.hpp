@@ -48,6 +48,13 @@ class Output {
   /// stays. Returns false with a message naming `option` (e.g. "--output").
   bool open_file(const std::string& path, const char* option, std::string& error);
 
+  /// For output that is produced while a computation may still fail (a streamed simulation):
+  /// bytes for stdout are held in an anonymous temporary file (std::tmpfile: removed by the
+  /// system however the process ends) and copied to the stream by commit(), so a failure
+  /// leaves stdout empty without holding the output in memory. No effect for a file.
+  /// False when no temporary file can be made.
+  bool spool_stdout(std::string& error);
+
   /// Appends bytes; false (and stays false) after any failure.
   bool write(const char* data, std::size_t size) noexcept;
 
@@ -64,8 +71,9 @@ class Output {
 
   std::ostream* stream_;
   std::FILE* file_{nullptr};
-  std::string path_;    ///< as the user wrote it (for messages)
-  std::string target_;  ///< what is replaced: path_, or the file a symbolic link points to
+  std::FILE* spool_{nullptr};  ///< see spool_stdout()
+  std::string path_;           ///< as the user wrote it (for messages)
+  std::string target_;         ///< what is replaced: path_, or the file a symbolic link points to
   std::string temp_path_;
   const char* option_{""};
   int slot_{-1};  ///< the temporary's entry in the signal handler's list, -1: none

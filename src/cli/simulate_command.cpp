@@ -143,11 +143,8 @@ bool resolve(const SimulateCommand& cmd, Setup& s, std::string& error) {
       return false;
     }
   }
-  if (!make_grid(t1, s.t_end, s.plan.rate, s.grid, error)) return false;
-  s.options.output_times.reserve(s.grid.count);
-  for (std::uint64_t k = 0; k < s.grid.count; ++k)
-    s.options.output_times.push_back(std::fmin(s.grid.time(k), s.t_end));
-  return true;
+  // The output times are s.grid's, streamed (run_simulate): no per-row memory.
+  return make_grid(t1, s.t_end, s.plan.rate, s.grid, error);
 }
 
 sim::Input make_input(const Setup& s) {
@@ -186,53 +183,61 @@ int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& er
     err << "flatarm simulate: " << error << "\n";
     return kExitUsage;
   }
+  // Rows go out as the simulation produces them (stdout through a spool file, so that a late
+  // solver failure still leaves stdout empty): memory does not grow with the row count.
+  if (!sink.spool_stdout(error)) {
+    err << "flatarm simulate: " << error << "\n";
+    return kExitInternal;
+  }
+  constexpr std::size_t kFlushBytes = std::size_t(1) << 19;
+  CsvBuffer csv;
+  csv.line(kSimulateHeader);
+  double worst = 0, worst_t = s.plan.t1;
+  sim::SampleStream stream;
+  stream.count = s.grid.count;
+  stream.time = [&s](std::uint64_t k) { return std::fmin(s.grid.time(k), s.t_end); };
+  stream.sink = [&](const sim::SimSample& q) {
+    csv.field(q.t);
+    csv.field(q.x.theta);
+    csv.field(q.x.theta_dot);
+    csv.field(q.x.alpha);
+    csv.field(q.x.alpha_dot);
+    csv.field(q.x.theta + q.x.alpha);
+    csv.field(q.input);
+    if (s.feedforward) {
+      Sample<double> ref{};
+      sample_plan(s.plan, q.t, ref);
+      const double e = q.x.theta + q.x.alpha - ref.y[0];
+      if (std::fabs(e) > worst) worst = std::fabs(e), worst_t = q.t;
+      csv.field(ref.y[0]);
+      csv.field(e);
+      csv.end_row();
+    } else {
+      csv.line(",,");
+    }
+    return csv.size() < kFlushBytes || csv.write_to(sink);  // false: the write failed, stop
+  };
   const sim::Input input = make_input(s);
-  const sim::Simulation r = sim::simulate(s.plant, input, s.x0, s.plan.t1, s.t_end, s.options);
-  if (!r.ok()) {
-    err << "flatarm simulate: " << sim::describe(r.error->code) << ": " << r.error->message << "\n";
+  const sim::Simulation r = sim::simulate(s.plant, input, s.x0, s.plan.t1, s.t_end, s.options, stream);
+  if (!r.ok() && r.error->code != sim::ErrorCode::Stopped) {
+    if (r.error->code == sim::ErrorCode::OutOfMemory)
+      err << "flatarm simulate: out of memory\n";
+    else
+      err << "flatarm simulate: " << sim::describe(r.error->code) << ": " << r.error->message << "\n";
     return r.error->code == sim::ErrorCode::InvalidParameter || r.error->code == sim::ErrorCode::InvalidInput
                ? kExitUsage
                : kExitInternal;
   }
-
-  std::vector<double> errors(s.feedforward ? r.samples.size() : 0);
-  double worst = 0, worst_t = s.plan.t1;
-  std::vector<double> refs(errors.size());
-  for (std::size_t k = 0; k < errors.size(); ++k) {
-    Sample<double> ref{};
-    sample_plan(s.plan, r.samples[k].t, ref);
-    refs[k] = ref.y[0];
-    errors[k] = r.samples[k].x.theta + r.samples[k].x.alpha - ref.y[0];
-    if (std::fabs(errors[k]) > worst) worst = std::fabs(errors[k]), worst_t = r.samples[k].t;
-  }
-  const bool wrote =
-      write_rows(sink, kSimulateHeader, r.samples.size(), [&](CsvBuffer& csv, std::uint64_t k) {
-        const sim::SimSample& q = r.samples[k];
-        csv.field(q.t);
-        csv.field(q.x.theta);
-        csv.field(q.x.theta_dot);
-        csv.field(q.x.alpha);
-        csv.field(q.x.alpha_dot);
-        csv.field(q.x.theta + q.x.alpha);
-        csv.field(q.input);
-        if (s.feedforward) {
-          csv.field(refs[k]);
-          csv.field(errors[k]);
-          csv.end_row();
-        } else {
-          csv.line(",,");
-        }
-      });
-  if (!wrote || !sink.commit(error)) {
+  if (!csv.write_to(sink) || !sink.commit(error) || !r.last) {
     err << "flatarm simulate: " << (error.empty() ? std::string("write failed") : error) << "\n";
-    return kExitUsage;
+    return kExitInternal;  // a resource failure (full disk, file-size limit), not bad input
   }
 
-  const sim::SimSample& last = r.samples.back();
+  const sim::SimSample& last = *r.last;
   err << prefix_lines("flatarm simulate: ", s.plan.info);
   if (s.feedforward)
     err << "flatarm simulate: max |error| = " << number(worst) << " rad at t = " << number(worst_t)
-        << " s over " << r.samples.size() << " samples\n";
+        << " s over " << r.sample_count << " samples\n";
   err << "flatarm simulate: final state at t = " << number(last.t) << " s: theta = " << number(last.x.theta)
       << ", theta_dot = " << number(last.x.theta_dot) << ", alpha = " << number(last.x.alpha)
       << ", alpha_dot = " << number(last.x.alpha_dot) << ", y = " << number(last.x.theta + last.x.alpha)

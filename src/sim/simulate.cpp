@@ -25,6 +25,8 @@ const char* describe(ErrorCode code) noexcept {
     case ErrorCode::SolverFailure: return "solver failure";
     case ErrorCode::TooManySteps: return "too many steps";
     case ErrorCode::TooManySwitches: return "too many friction mode switches";
+    case ErrorCode::OutOfMemory: return "out of memory";
+    case ErrorCode::Stopped: return "stopped by the sample sink";
   }
   return "unknown error";
 }
@@ -42,6 +44,7 @@ struct Context {
   PieceInput u;
   FrictionMode mode{FrictionMode::None};
   bool input_not_finite{false};
+  bool out_of_memory{false};  ///< an allocation failed inside a CVODE callback
   double bad_time{0};
   std::string input_exception;  ///< what the input function threw inside a CVODE callback
 };
@@ -50,6 +53,9 @@ struct Context {
 bool input_at(Context& c, double t, double& value) {
   try {
     value = c.u(t);
+  } catch (const std::bad_alloc&) {
+    c.out_of_memory = true;
+    return false;
   } catch (const std::exception& e) {
     c.input_exception = e.what();
     return false;
@@ -118,8 +124,9 @@ std::string at_time(double t) {
 /// The driver: pieces between breakpoints, restarts at every mode switch.
 class Runner {
  public:
-  Runner(const Parameters<double>& p, const Input& in, const Options& o, Simulation& out)
-      : params_(p), input_(in), opt_(o), out_(out) {}
+  Runner(const Parameters<double>& p, const Input& in, const Options& o, const SampleStream* stream,
+         Simulation& out)
+      : params_(p), input_(in), opt_(o), stream_(stream), out_(out) {}
 
   void run(const PlantState& x0, double t0, double t_end);
   long steps() const noexcept { return steps_done_; }
@@ -131,6 +138,8 @@ class Runner {
     return false;
   }
   bool cvode_failed(const char* what) {
+    if (ctx_.out_of_memory)
+      return fail(ErrorCode::OutOfMemory, "out of memory in the input function", cv_.flag());
     if (!ctx_.input_exception.empty())
       return fail(ErrorCode::InputFailed, "the input function threw: " + ctx_.input_exception, cv_.flag());
     if (ctx_.input_not_finite)
@@ -144,7 +153,9 @@ class Runner {
     return fail(ErrorCode::SolverFailure, cv_.message(), cv_.flag());
   }
   bool restart(double t, const PlantState& x, FrictionMode mode, double stop);
-  void emit_until(double t, const PlantState& x, bool inclusive);
+  /// Reports the output times up to t; false when the sink stopped the run.
+  bool emit_until(double t, const PlantState& x, bool inclusive);
+  double time_at(std::uint64_t k) const { return timed_by_stream_ ? stream_->time(k) : times_[k]; }
   bool harvest_counters();
   void enter(FrictionMode next) {
     if (next == ctx_.mode) return;
@@ -157,18 +168,23 @@ class Runner {
   const Parameters<double>& params_;
   const Input& input_;
   const Options& opt_;
+  const SampleStream* stream_;  ///< null: keep the samples in out_.samples
   Simulation& out_;
   Context ctx_{};
   detail::CvodeSession cv_;
-  std::vector<double> times_;
-  std::size_t next_out_{0};
+  std::vector<double> times_;  ///< the output times when not streamed
+  std::uint64_t n_times_{0};
+  bool timed_by_stream_{false};
+  std::uint64_t next_out_{0};
   long steps_done_{0}, rhs_done_{0};
   bool started_{false};
 };
 
-void Runner::emit_until(double t, const PlantState& x, bool inclusive) {
-  while (next_out_ < times_.size() && (times_[next_out_] < t || (inclusive && times_[next_out_] == t))) {
-    const double ts = times_[next_out_++];
+bool Runner::emit_until(double t, const PlantState& x, bool inclusive) {
+  while (next_out_ < n_times_) {
+    const double ts = time_at(next_out_);
+    if (!(ts < t || (inclusive && ts == t))) break;
+    ++next_out_;
     SimSample s;
     s.t = ts;
     s.x = x;
@@ -176,8 +192,15 @@ void Runner::emit_until(double t, const PlantState& x, bool inclusive) {
     s.mode = ctx_.mode;
     s.torque = ctx_.plant.torque(s.input, x.theta_dot);
     s.friction = ctx_.plant.coulomb(ctx_.mode, ctx_.plant.net(s.torque, x), x.theta_dot);
-    out_.samples.push_back(s);
+    ++out_.sample_count;
+    out_.last = s;
+    if (stream_ == nullptr) {
+      out_.samples.push_back(s);
+    } else if (!stream_->sink(s)) {
+      return fail(ErrorCode::Stopped, "the sample sink stopped the run at t = " + at_time(ts));
+    }
   }
+  return true;
 }
 
 bool Runner::harvest_counters() {
@@ -219,7 +242,14 @@ bool Runner::restart(double t, const PlantState& x, FrictionMode mode, double st
 }
 
 void Runner::run(const PlantState& x0, double t0, double t_end) {
-  times_ = opt_.output_times.empty() ? std::vector<double>{t0, t_end} : opt_.output_times;
+  timed_by_stream_ = stream_ != nullptr && stream_->count > 0;
+  if (timed_by_stream_) {
+    n_times_ = stream_->count;
+  } else {
+    times_ = (stream_ != nullptr || opt_.output_times.empty()) ? std::vector<double>{t0, t_end}
+                                                               : opt_.output_times;
+    n_times_ = times_.size();
+  }
 
   std::vector<double> ends;
   for (double b : input_.breakpoints)
@@ -253,13 +283,14 @@ void Runner::run(const PlantState& x0, double t0, double t_end) {
       }
     }
     if (!restart(t, x, mode, b)) return;
-    emit_until(t, x, true);  // at t0: after restart() has set the mode
+    if (!emit_until(t, x, true)) return;  // at t0: after restart() has set the mode
     while (t < b) {
-      const double tout = (next_out_ < times_.size() && times_[next_out_] < b) ? times_[next_out_] : b;
+      const double next = next_out_ < n_times_ ? time_at(next_out_) : b;
+      const double tout = next < b ? next : b;
       if (tout - t <= 4 * DBL_EPSILON * std::max(1.0, std::fabs(t))) {
         // Too close for CVODE to step to: the state does not change within a few ulps of time.
         t = tout;
-        emit_until(t, x, true);
+        if (!emit_until(t, x, true)) return;
         continue;
       }
       long remaining = opt_.max_steps - steps_done_;
@@ -292,11 +323,11 @@ void Runner::run(const PlantState& x0, double t0, double t_end) {
       // A slip that started at theta' = 0 and drifted the wrong way has no sign change for
       // the root finder to see: treat it as the motor coming to rest.
       if (!switch_now && is_slip(mode) && x.theta_dot * slip_sign(mode) < 0) switch_now = true;
-      if (!switch_now) {
-        emit_until(t, x, true);
-        continue;
+      if (!emit_until(t, x, true)) {
+        harvest_counters();
+        return;
       }
-      emit_until(t, x, true);
+      if (!switch_now) continue;
       if (is_slip(mode)) x.theta_dot = 0;  // the root: the motor is at rest
       mode = detail::decide(ctx_.plant, ctx_.u, t, x);
       if (++out_.stats.switches > opt_.max_switches) {
@@ -311,7 +342,7 @@ void Runner::run(const PlantState& x0, double t0, double t_end) {
       }
       if (!restart(t, x, mode, b)) return;
     }
-    emit_until(t, x, true);
+    if (!emit_until(t, x, true)) break;
   }
   if (started_) harvest_counters();
 }
@@ -341,10 +372,22 @@ std::string check_inputs(const Input& in, const PlantState& x0, double t0, doubl
   return {};
 }
 
-}  // namespace
+std::string check_stream(const SampleStream& s, double t0, double t_end) {
+  if (!s.sink) return "the sample stream has no sink";
+  if (s.count > 0 && !s.time) return "the sample stream has no time function";
+  double previous = t0;
+  for (std::uint64_t k = 0; k < s.count; ++k) {
+    const double t = s.time(k);
+    if (!std::isfinite(t) || t < t0 || t > t_end)
+      return "output time " + at_time(t) + " is outside [t0, t_end]";
+    if (t < previous) return "output times must be ascending";
+    previous = t;
+  }
+  return {};
+}
 
-Simulation simulate(const Parameters<double>& plant, const Input& input, const PlantState& x0, double t0,
-                    double t_end, const Options& options) {
+Simulation run_simulation(const Parameters<double>& plant, const Input& input, const PlantState& x0,
+                          double t0, double t_end, const Options& options, const SampleStream* stream) {
   const auto start = std::chrono::steady_clock::now();
   Simulation out;
   const ParamCheck check = validate(plant);
@@ -354,23 +397,39 @@ Simulation simulate(const Parameters<double>& plant, const Input& input, const P
                  std::string("plant parameter ") + field_name(check.field) + " " + describe(check.error)};
     return out;
   }
-  if (std::string why = check_inputs(input, x0, t0, t_end, options); !why.empty()) {
+  std::string why = check_inputs(input, x0, t0, t_end, options);
+  if (why.empty() && stream != nullptr) why = check_stream(*stream, t0, t_end);
+  if (!why.empty()) {
     out.error = SimError{ErrorCode::InvalidInput, std::move(why)};
     return out;
   }
   try {
-    Runner runner(plant, input, options, out);
+    Runner runner(plant, input, options, stream, out);
     try {
       runner.run(x0, t0, t_end);
+    } catch (const std::bad_alloc&) {
+      throw;  // reported below as what it is, not as the input's failure
     } catch (const std::exception& e) {
       // The input function is user code, also called outside CVODE (mode decisions, samples).
       out.error = SimError{ErrorCode::InputFailed, std::string("the input function threw: ") + e.what()};
     }
     out.stats.steps = runner.steps();
     out.stats.rhs_evals = runner.rhs_evals();
-  } catch (const std::bad_alloc&) { out.error = SimError{ErrorCode::SolverFailure, "out of memory"}; }
+  } catch (const std::bad_alloc&) { out.error = SimError{ErrorCode::OutOfMemory, "out of memory"}; }
   out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+}  // namespace
+
+Simulation simulate(const Parameters<double>& plant, const Input& input, const PlantState& x0, double t0,
+                    double t_end, const Options& options) {
+  return run_simulation(plant, input, x0, t0, t_end, options, nullptr);
+}
+
+Simulation simulate(const Parameters<double>& plant, const Input& input, const PlantState& x0, double t0,
+                    double t_end, const Options& options, const SampleStream& stream) {
+  return run_simulation(plant, input, x0, t0, t_end, options, &stream);
 }
 
 }  // namespace flatarm::sim

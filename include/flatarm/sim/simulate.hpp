@@ -4,6 +4,8 @@
 /// stick-slip Coulomb friction at the motor, voltage or torque input, plant parameters that
 /// may differ from the planner's. Not real-time (allocates, uses std::function).
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +45,8 @@ enum class ErrorCode {
   SolverFailure,     ///< a SUNDIALS call failed; message carries CVODE's text
   TooManySteps,      ///< Options::max_steps reached
   TooManySwitches,   ///< Options::max_switches reached
+  OutOfMemory,       ///< an allocation failed (std::bad_alloc), in the simulator or the input
+  Stopped,           ///< a SampleStream's sink returned false
 };
 
 const char* describe(ErrorCode code) noexcept;
@@ -55,7 +59,9 @@ struct SimError {
 
 /// Samples at the output times (up to the failure when there is one), statistics, error.
 struct Simulation {
-  std::vector<SimSample> samples;
+  std::vector<SimSample> samples;  ///< empty when the samples went to a SampleStream
+  std::uint64_t sample_count{0};   ///< samples produced (kept or streamed)
+  std::optional<SimSample> last;   ///< the last sample produced, if any
   SimStats stats;
   std::optional<SimError> error;
   bool ok() const noexcept { return !error.has_value(); }
@@ -68,5 +74,19 @@ struct Simulation {
 /// for bad input; returns an error instead.
 Simulation simulate(const Parameters<double>& plant, const Input& input, const PlantState& x0, double t0,
                     double t_end, const Options& options = {});
+
+/// Output times given as a function and samples handed over one by one, so that a long run
+/// needs memory independent of its number of samples (Options::output_times is ignored).
+struct SampleStream {
+  std::uint64_t count{0};                      ///< number of output times (0: t0 and t_end)
+  std::function<double(std::uint64_t)> time;   ///< k-th output time: ascending, in [t0, t_end]
+  std::function<bool(const SimSample&)> sink;  ///< each sample in time order; false stops the run
+};
+
+/// simulate() with the samples streamed to `stream.sink` instead of kept: the result's
+/// `samples` stays empty; `sample_count` and `last` are set. The output times are checked
+/// (finite, ascending, inside [t0, t_end]) before anything is integrated.
+Simulation simulate(const Parameters<double>& plant, const Input& input, const PlantState& x0, double t0,
+                    double t_end, const Options& options, const SampleStream& stream);
 
 }  // namespace flatarm::sim
