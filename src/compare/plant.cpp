@@ -32,14 +32,13 @@ Trace simulate(const Strategy& s, const Parameters<double>& plant, double y1, do
                const RunOptions& opt) {
   Trace tr;
   const std::vector<double> times = sim::sample_times(0.0, t_end, 1.0 / opt.dt);
+  // sample_times() returns nothing for a grid it refuses (too many samples, bad step): that
+  // must not pass for a run without error.
+  if (times.size() < 2) throw std::invalid_argument("compare: empty sample grid (time step too small)");
   sim::PlantState x = rest_at(plant, y1);
-  // Every strategy starts with the net motor torque exactly at fc and growing. flatarm::sim
-  // breaks away at once when the excess grows like t (the flat feed-forward) but, as of this
-  // writing, not when it grows like t^3 (the rigid one: theta'' = 0 at t = 0), and then the
-  // motor would stick for good. The smallest positive rate in the direction of the move
-  // starts it slipping; if the plant's friction is larger than planned, theta' returns to 0
-  // at once and the motor sticks, as it should. The nudge is 1e-300 rad/s: no trace in y.
-  x.theta_dot = s.start_direction() * 1e-300;
+  // Every strategy starts from rest with the net motor torque exactly at fc and growing (like
+  // t for the flat feed-forward, like t^3 for the rigid one): flatarm::sim decides the
+  // break-away from the first non-vanishing derivative, so the plant starts exactly at rest.
   sim::Input in{sim::InputKind::Voltage, [&s](double t) { return s.feedforward(t); }, s.breakpoints()};
   if (!s.uses_measurement()) {
     sim::Options o;

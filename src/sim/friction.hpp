@@ -18,8 +18,9 @@ struct PieceInput {
 
 /// Mode for state x at time t (on the piece of `u`). A motor with theta' != 0 slips that way.
 /// At theta' == 0 it sticks while |net| <= fc and slips toward the net torque otherwise; when
-/// |net| is within a tolerance of fc, a one-sided look-ahead (short stuck extrapolation)
-/// decides, so that a net torque that starts exactly at fc and grows breaks away at once.
+/// |net| is within a tolerance of fc, the sign of the first non-vanishing time derivative of
+/// the net torque (motor held, from the right) decides: outward, the motor breaks away at once,
+/// however flat the excess starts (t, t^2, t^3, t^5, ...); inward or none, it sticks.
 FrictionMode decide(const Plant& plant, const PieceInput& u, double t, const PlantState& x);
 
 }  // namespace flatarm::sim::detail
