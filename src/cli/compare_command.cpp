@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <memory>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command.hpp"
@@ -49,6 +51,47 @@ bool parse_mismatch(const std::string& text, compare::Mismatch& out, std::string
   }
   out.error = pct / 100.0;
   return true;
+}
+
+/// Most output samples one run may have: every run keeps its trace (4 doubles a sample) and
+/// the closed-loop strategies restart CVODE at every sample, so this bounds both memory and
+/// time (the default --dt of 1 ms gives about 3500).
+inline constexpr double kMaxRunSamples = 1e6;
+
+/// The longest run (commanded motion + shaper + residual window) of any case, or of the
+/// traces; `which` names its strategy and move.
+double longest_run(const std::vector<compare::Case>& cases, const compare::Move* trace_move,
+                   const Parameters<double>& nominal, const compare::Gains& gains,
+                   const compare::RunOptions& opt, std::string& which) {
+  double longest = 0.0;
+  auto consider = [&](compare::StrategyKind k, const compare::Move& mv) {
+    try {
+      const double t = compare::Strategy(k, nominal, mv, gains).end_time() + opt.window;
+      if (!(t <= longest)) {
+        longest = t;
+        which = std::string(compare::strategy_name(k)) + " on move " + mv.name;
+      }
+    } catch (const std::exception&) {
+      // That case fails on its own and is reported in its row.
+    }
+  };
+  for (const compare::Case& c : cases) consider(c.strategy, c.move);
+  if (trace_move != nullptr)
+    for (compare::StrategyKind k : compare::kAllStrategies) consider(k, *trace_move);
+  return longest;
+}
+
+/// Why the default feedback gains are not finite: the first parameter that, put back to its
+/// Table 1 value, makes them finite; "" when none does.
+std::string gain_culprit(const Parameters<double>& nominal) {
+  const Parameters<double> table1 = Parameters<double>::table1();
+  for (const auto& info : kFields) {
+    Parameters<double> q = nominal;
+    field_ref(q, info.field) = field_value(table1, info.field);
+    const compare::Gains g = compare::default_gains(q);
+    if (std::isfinite(g.kp) && std::isfinite(g.kd)) return info.name;
+  }
+  return {};
 }
 
 /// An output opened before the work starts (so a bad path fails at once); "-" is stdout.
@@ -115,6 +158,59 @@ int run_compare(const CompareCommand& cmd, std::ostream& out, std::ostream& err)
     err << "flatarm compare: --dt must be in (0, 0.01] s\n";
     return kExitUsage;
   }
+  {
+    // One file given twice (also as another spelling or through a link) would lose one output.
+    const std::string exact = cmd.traces.empty() ? "" : cmd.traces + "-exact.csv";
+    const std::string mism = cmd.traces.empty() ? "" : cmd.traces + "-mismatch.csv";
+    const std::pair<const char*, const std::string*> outputs[] = {
+        {"--csv", &cmd.csv}, {"--markdown", &cmd.markdown}, {"--traces", &exact}, {"--traces", &mism}};
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = i + 1; j < 4; ++j)
+        if (same_output_file(*outputs[i].second, *outputs[j].second)) {
+          err << "flatarm compare: " << outputs[i].first << " '" << *outputs[i].second << "' and "
+              << outputs[j].first << " '" << *outputs[j].second << "' are the same file\n";
+          return kExitUsage;
+        }
+  }
+
+  compare::Gains gains = compare::default_gains(nominal);
+  if (cmd.kp) gains.kp = *cmd.kp;
+  if (cmd.kd) gains.kd = *cmd.kd;
+  if (!std::isfinite(gains.kp) || !std::isfinite(gains.kd)) {
+    if ((cmd.kp && !std::isfinite(*cmd.kp)) || (cmd.kd && !std::isfinite(*cmd.kd))) {
+      err << "flatarm compare: --kp/--kd must be finite\n";
+    } else {
+      // The user's gains are fine (or not given): the parameters make pole placement overflow.
+      const std::string culprit = gain_culprit(nominal);
+      err << "flatarm compare: the default feedback gains (pole placement) are not finite";
+      if (!culprit.empty())
+        err << " with parameter " << culprit << " = " << field_value(nominal, field_from_name(culprit));
+      err << "; give --kp and --kd, or change the parameters\n";
+    }
+    return kExitUsage;
+  }
+  compare::RunOptions opt;
+  opt.dt = cmd.dt;
+  const std::vector<compare::Case> cases = compare::grid(g);
+  if (cases.empty()) {
+    err << "flatarm compare: no runs selected (check --move, --param, --levels)\n";
+    return kExitUsage;
+  }
+  {
+    std::string which;
+    const double longest =
+        longest_run(cases, cmd.traces.empty() ? nullptr : &trace_mv, nominal, gains, opt, which);
+    const double samples = std::floor(longest / cmd.dt) + 1;
+    if (!(samples <= kMaxRunSamples)) {
+      err << "flatarm compare: --dt " << cmd.dt << " s gives " << samples << " samples in the longest run ("
+          << which << ", " << longest << " s, set by the move, its input shaper and the " << opt.window
+          << " s residual window); at most " << kMaxRunSamples << " samples a run";
+      if (longest / (kMaxRunSamples - 1) <= 0.01)
+        err << ": use --dt >= " << longest / (kMaxRunSamples - 1) << " s";
+      err << "\n";
+      return kExitUsage;
+    }
+  }
 
   const bool to_stdout = cmd.csv.empty() && cmd.markdown.empty();
   Sink csv_sink, md_sink, exact_sink, mism_sink;
@@ -127,18 +223,8 @@ int run_compare(const CompareCommand& cmd, std::ostream& out, std::ostream& err)
     return kExitUsage;
   }
 
-  compare::RunOptions opt;
-  opt.dt = cmd.dt;
-  compare::Gains gains = compare::default_gains(nominal);
-  if (cmd.kp) gains.kp = *cmd.kp;
-  if (cmd.kd) gains.kd = *cmd.kd;
-  if (!std::isfinite(gains.kp) || !std::isfinite(gains.kd)) {
-    err << "flatarm compare: --kp/--kd must be finite\n";
-    return kExitUsage;
-  }
   try {
-    const std::vector<compare::Row> rows =
-        compare::run_all(compare::grid(g), nominal, gains, opt, cmd.threads);
+    const std::vector<compare::Row> rows = compare::run_all(cases, nominal, gains, opt, cmd.threads);
     std::ostringstream csv, md, exact, mism;
     compare::write_csv(csv, rows);
     compare::write_markdown(md, rows);
@@ -150,13 +236,16 @@ int run_compare(const CompareCommand& cmd, std::ostream& out, std::ostream& err)
         (exact_sink.out && !exact_sink.put(exact.str(), error)) ||
         (mism_sink.out && !mism_sink.put(mism.str(), error))) {
       err << "flatarm compare: " << error << "\n";
-      return kExitUsage;
+      return kExitInternal;  // a resource failure (full disk, file-size limit), not bad input
     }
     std::size_t failed = 0;
     for (const compare::Row& r : rows) failed += r.failure.empty() ? 0 : 1;
     err << "flatarm compare: " << rows.size() << " runs, " << failed << " failed; feedback kp = " << gains.kp
         << " V/rad, kd = " << gains.kd << " V s/rad\n";
     return failed == 0 ? kExitOk : kExitInternal;
+  } catch (const std::bad_alloc&) {
+    err << "flatarm compare: out of memory\n";
+    return kExitInternal;
   } catch (const std::exception& e) {
     err << "flatarm compare: " << e.what() << "\n";
     return kExitInternal;
