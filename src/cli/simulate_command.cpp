@@ -228,7 +228,8 @@ int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& er
                ? kExitUsage
                : kExitInternal;
   }
-  if (!csv.write_to(sink) || !sink.commit(error) || !r.last) {
+  const bool wrote = csv.write_to(sink);
+  if (!sink.commit(error) || !wrote || !r.last) {  // commit() explains a failed write
     err << "flatarm simulate: " << (error.empty() ? std::string("write failed") : error) << "\n";
     return kExitInternal;  // a resource failure (full disk, file-size limit), not bad input
   }

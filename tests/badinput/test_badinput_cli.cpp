@@ -26,7 +26,7 @@ using flatarm::test::run_cli;
 
 namespace {
 
-enum class Needs { Plan, Params, Simulate };
+enum class Needs { Plan, Params, Simulate, Compare };
 
 struct Case {
   const char* name;
@@ -35,6 +35,7 @@ struct Case {
   const char* expect;  ///< substring (case-insensitive) of stderr that names the problem
   std::vector<std::pair<std::string, std::string>> files{};  ///< written into the case's directory first
   std::vector<std::string> dirs{};                           ///< created there first
+  std::vector<std::pair<std::string, std::string>> links{};  ///< symbolic links (name, target)
 };
 
 /// Cases the CLI gets wrong today, by name.
@@ -62,6 +63,9 @@ std::vector<std::string> plan(std::vector<std::string> extra) {
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
+const std::string kBom = "\xEF\xBB\xBF";
+const std::string kHugeBinaryLine(100000, '\xFF');
+
 std::vector<std::string> sim(std::vector<std::string> extra) {
   std::vector<std::string> a{"simulate", "--to", "0.06", "--duration", "1"};
   a.insert(a.end(), extra.begin(), extra.end());
@@ -213,6 +217,80 @@ const std::vector<Case>& cases() {
        "--rate",
        {{"keep.csv", kKeep}}},
       {"simulate_output_missing_dir", Needs::Simulate, sim({"--output", "nodir/s.csv"}), "nodir"},
+      // --- literals out of a double's range ---
+      {"to_underflow", Needs::Plan, {"plan", "--to", "1e-400", "--duration", "1"}, "underflows"},
+      {"from_derivative_underflow", Needs::Plan, plan({"--from", "0,-1e-400"}), "underflows"},
+      {"set_underflow", Needs::Plan, plan({"--set", "Ks=1e-400"}), "underflows"},
+      {"set_overflow", Needs::Plan, plan({"--set", "Ks=1e400"}), "overflows"},
+      {"simulate_rtol_underflow", Needs::Simulate, sim({"--rtol", "1e-999"}), "underflows"},
+      // --- --waypoints: every read failure is an error, nothing is read without bound ---
+      {"waypoints_missing", Needs::Plan, plan({"--waypoints", "missing.txt"}), "missing.txt"},
+      {"waypoints_is_directory", Needs::Plan, plan({"--waypoints", "adir"}), "is a directory", {}, {"adir"}},
+      {"waypoints_unreadable", Needs::Plan, plan({"--waypoints", "/proc/self/mem"}), "cannot read"},
+      {"waypoints_dev_zero", Needs::Plan, plan({"--waypoints", "/dev/zero"}), "larger than 1 MiB"},
+      {"waypoints_dev_urandom", Needs::Plan, plan({"--waypoints", "/dev/urandom"}), "larger than 1 MiB"},
+      {"waypoints_too_large",
+       Needs::Plan,
+       plan({"--waypoints", "w.txt"}),
+       "larger than 1 MiB",
+       {{"w.txt", std::string((1 << 20) + 1, '\n')}}},
+      {"waypoints_binary",
+       Needs::Plan,
+       plan({"--waypoints", "w.txt"}),
+       "binary",
+       {{"w.txt", std::string("0.03@0.5\n\0\x01\x02", 12)}}},
+      {"waypoints_huge_binary_line",
+       Needs::Plan,
+       plan({"--waypoints", "w.txt"}),
+       "\\xFF\\xFF... (100000 bytes)",
+       {{"w.txt", kHugeBinaryLine}}},
+      {"waypoints_bom_then_garbage",
+       Needs::Plan,
+       plan({"--waypoints", "w.txt"}),
+       "w.txt:1: 'abc'",
+       {{"w.txt", kBom + "abc\n"}}},
+      {"waypoints_underflow",
+       Needs::Plan,
+       plan({"--waypoints", "w.txt"}),
+       "underflows",
+       {{"w.txt", "1e-400\n"}}},
+      {"simulate_waypoints_dev_zero", Needs::Simulate, sim({"--waypoints", "/dev/zero"}),
+       "larger than 1 MiB"},
+      // --- output names ---
+      {"output_dangling_link",
+       Needs::Plan,
+       plan({"--output", "link.csv"}),
+       "symbolic link",
+       {},
+       {},
+       {{"link.csv", "nowhere/x.csv"}}},
+      // --- compare: grids, outputs, parameters ---
+      {"compare_dt_empty_grid", Needs::Compare, {"compare", "--quick", "--dt", "1e-9"}, "--dt"},
+      {"compare_dt_over_cap", Needs::Compare, {"compare", "--quick", "--dt", "3e-6"}, "--dt"},
+      {"compare_dt_zero", Needs::Compare, {"compare", "--quick", "--dt", "0"}, "--dt"},
+      {"compare_same_file",
+       Needs::Compare,
+       {"compare", "--quick", "--csv", "a.csv", "--markdown", "a.csv"},
+       "same file"},
+      {"compare_same_file_spelled_twice",
+       Needs::Compare,
+       {"compare", "--quick", "--csv", "a.csv", "--markdown", "adir/../a.csv"},
+       "same file",
+       {},
+       {"adir"}},
+      {"compare_same_file_through_link",
+       Needs::Compare,
+       {"compare", "--quick", "--csv", "a.csv", "--markdown", "link.csv"},
+       "same file",
+       {{"a.csv", kKeep}},
+       {},
+       {{"link.csv", "a.csv"}}},
+      {"compare_same_file_as_traces",
+       Needs::Compare,
+       {"compare", "--quick", "--csv", "t-exact.csv", "--traces", "t"},
+       "same file"},
+      {"compare_gains_from_bad_parameter", Needs::Compare, {"compare", "--quick", "--set", "Jh=1e308"}, "Jh"},
+      {"compare_set_underflow", Needs::Compare, {"compare", "--quick", "--set", "Ks=1e-400"}, "underflows"},
   };
   return all;
 }
@@ -225,12 +303,14 @@ std::string quoted(const std::vector<std::string>& args) {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << quoted(c.args); }
 
-/// Every file below `dir` with its contents (directories as "<dir>").
+/// Every file below `dir` with its contents (directories as "<dir>", links as their target).
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> s;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string rel = fs::relative(e.path(), dir).string();
-    if (e.is_directory()) {
+    if (e.is_symlink()) {
+      s[rel] = "<link to " + fs::read_symlink(e.path()).string() + ">";
+    } else if (e.is_directory()) {
       s[rel] = "<dir>";
     } else {
       std::ifstream in(e.path(), std::ios::binary);
@@ -262,12 +342,15 @@ TEST_P(BadInput, ExitTwoMessageNoOutputNoFile) {
   const Case& c = GetParam();
   if (c.needs == Needs::Simulate && !has_subcommand("simulate"))
     GTEST_SKIP() << "flatarm has no 'simulate' subcommand yet";
+  if (c.needs == Needs::Compare && !has_subcommand("compare"))
+    GTEST_SKIP() << "flatarm has no 'compare' subcommand";
   const fs::path dir = fs::temp_directory_path() /
                        ("flatarm-badinput-" + std::string(c.name) + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto& d : c.dirs) fs::create_directories(dir / d);
   for (const auto& [name, text] : c.files) std::ofstream(dir / name, std::ios::binary) << text;
+  for (const auto& [name, target] : c.links) fs::create_symlink(target, dir / name);
   const auto before = snapshot(dir);
 
   const auto r = run_cli(FLATARM_EXE, c.args, dir.string());

@@ -34,7 +34,8 @@ flatarm_cli_exe_test(unknown_option ARGS "plan|--to|0.06|--duration|1|--speed|2"
   STDERR "--speed")
 flatarm_cli_exe_test(bad_parameter ARGS "plan|--to|0.06|--duration|1|--set|Ks=0" STATUS 2 STDOUT "^$"
   STDERR "parameter Ks must be > 0")
-flatarm_cli_exe_test(disk_full ARGS "plan|--to|0.06|--duration|1" SHELL_REDIRECT "/dev/full" STATUS 2
+# A write failing for lack of space is a resource failure: status 1.
+flatarm_cli_exe_test(disk_full ARGS "plan|--to|0.06|--duration|1" SHELL_REDIRECT "/dev/full" STATUS 1
   STDERR "cannot write")
-flatarm_cli_exe_test(disk_full_output ARGS "plan|--to|0.06|--duration|1|--output|/dev/full" STATUS 2
+flatarm_cli_exe_test(disk_full_output ARGS "plan|--to|0.06|--duration|1|--output|/dev/full" STATUS 1
   STDOUT "^$" STDERR "--output '/dev/full': write failed")

@@ -122,7 +122,7 @@ TEST(CliErrors, OutputUnderAFileIsReportedBeforeWriting) {
   EXPECT_EQ(entries_in(dir), 1u);
 }
 
-TEST(CliErrors, FullDiskWhileWritingIsStatus2AndLeavesTheOldFile) {
+TEST(CliErrors, FullDiskWhileWritingIsStatus1AndLeavesTheOldFile) {
   const auto dir = scratch_dir();
   const auto target = dir / "move.csv";
   write_text(target, "keep me\n");
@@ -135,7 +135,7 @@ TEST(CliErrors, FullDiskWhileWritingIsStatus2AndLeavesTheOldFile) {
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
   const CliResult r = run_cli({"plan", "--to", "0.06", "--duration", "1", "--output", target.string()});
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &old), 0);
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 1);  // a resource failure, not bad input
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("write failed"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(target), "keep me\n");

@@ -1,0 +1,307 @@
+// Output files and resources under hostile conditions, on the real `flatarm` executable: a
+// process killed mid-write (SIGINT, SIGTERM, SIGHUP) leaves no temporary; a full device
+// (/dev/full) or a file-size limit (RLIMIT_FSIZE) is exit 1 with the system's reason, the old
+// file intact, nothing on stdout; names up to NAME_MAX work; a symbolic link is written
+// through; "-" is stdout for every command; and `simulate`'s peak memory does not grow with
+// its row count.
+
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Child {
+  int status{-1};  ///< exit status, -1 when killed
+  int signal{0};   ///< the signal that ended it, 0 when it exited
+  bool timed_out{false};
+  long max_rss_kb{0};
+  std::string out, err;
+};
+
+struct Spawn {
+  Spawn(std::vector<std::string> a, fs::path dir) : args(std::move(a)), cwd(std::move(dir)) {}
+  std::vector<std::string> args;
+  fs::path cwd;
+  std::string stdout_path;  ///< empty: captured
+  rlim_t file_size_limit{RLIM_INFINITY};
+  int kill_signal{0};
+  std::function<bool()> kill_when;  ///< polled while the child runs; true: send kill_signal
+  double timeout_s{60};
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Child run(const Spawn& s) {
+  const fs::path io = fs::temp_directory_path() / ("flatarm-output-io-" + std::to_string(::getpid()));
+  fs::create_directories(io);
+  const std::string out_path = s.stdout_path.empty() ? (io / "stdout").string() : s.stdout_path;
+  const std::string err_path = (io / "stderr").string();
+  std::vector<std::string> storage{FLATARM_EXE};
+  storage.insert(storage.end(), s.args.begin(), s.args.end());
+  std::vector<char*> argv;
+  for (auto& a : storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    const int in = open("/dev/null", O_RDONLY);
+    if (o < 0 || e < 0 || in < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0 || dup2(in, 0) < 0) _exit(127);
+    if (chdir(s.cwd.c_str()) != 0) _exit(127);
+    // Whatever the test runner ignores, the child starts with the default dispositions.
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) signal(sig, SIG_DFL);
+    if (s.file_size_limit != RLIM_INFINITY) {
+      const rlimit r{s.file_size_limit, s.file_size_limit};
+      if (setrlimit(RLIMIT_FSIZE, &r) != 0) _exit(127);
+    }
+    execv(FLATARM_EXE, argv.data());
+    _exit(127);
+  }
+  Child c;
+  int wstatus = 0;
+  rusage ru{};
+  bool killed = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(s.timeout_s);
+  while (true) {
+    if (wait4(pid, &wstatus, WNOHANG, &ru) == pid) break;
+    if (!killed && s.kill_signal != 0 && s.kill_when && s.kill_when()) {
+      kill(pid, s.kill_signal);
+      killed = true;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      wait4(pid, &wstatus, 0, &ru);
+      c.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (WIFEXITED(wstatus)) c.status = WEXITSTATUS(wstatus);
+  if (WIFSIGNALED(wstatus)) c.signal = WTERMSIG(wstatus);
+  c.max_rss_kb = ru.ru_maxrss;
+  if (s.stdout_path.empty()) c.out = slurp(out_path);
+  c.err = slurp(err_path);
+  fs::remove_all(io);
+  return c;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("flatarm-output-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::map<std::string, std::string> listing(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::directory_iterator(dir))
+    m[e.path().filename().string()] = e.is_symlink() ? "<link>" : slurp(e.path());
+  return m;
+}
+
+/// Size of the command's temporary in `dir` (0 while there is none).
+std::uintmax_t temporary_size(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename().string().rfind(".flatarm-", 0) == 0) return fs::file_size(e.path(), ec);
+  return 0;
+}
+
+const std::string kKeep = "t,y\nthis file must survive\n";
+const std::vector<std::string> kPaper{"plan", "--to", "0.06", "--duration", "1"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& extra) {
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// --- interrupted while writing ---------------------------------------------------------
+
+struct Interrupt {
+  int sig;
+  const char* command;
+};
+
+class Interrupted : public ::testing::TestWithParam<Interrupt> {};
+
+TEST_P(Interrupted, TheTemporaryIsRemovedAndTheOldFileKept) {
+  const auto [sig, command] = GetParam();
+  const fs::path dir = scratch(std::string("signal-") + command + std::to_string(sig));
+  std::ofstream(dir / "big.csv") << kKeep;
+  const auto before = listing(dir);
+  // About 1e7 rows (over a GB): far from done when the temporary passes 1 MiB.
+  const std::vector<std::string> args =
+      std::string(command) == "plan"
+          ? with(kPaper, {"--rate", "1e6", "--hold", "90", "-o", "big.csv"})
+          : std::vector<std::string>{"simulate", "--to",   "0.06", "--duration", "1",      "--rate",
+                                     "1e5",      "--hold", "90",   "-o",         "big.csv"};
+  Spawn s{args, dir};
+  s.kill_signal = sig;
+  s.kill_when = [&dir] { return temporary_size(dir) > (1u << 20); };
+  const Child c = run(s);
+  EXPECT_FALSE(c.timed_out);
+  EXPECT_EQ(c.signal, sig) << "status " << c.status << ", stderr: " << c.err;  // killed by it, as usual
+  EXPECT_TRUE(c.out.empty());
+  EXPECT_EQ(listing(dir), before) << "a temporary was left behind or the old file changed";
+  fs::remove_all(dir);
+}
+
+std::string interrupt_name(const ::testing::TestParamInfo<Interrupt>& i) {
+  return std::string(i.param.command) + "_" + sigabbrev_np(i.param.sig);
+}
+
+INSTANTIATE_TEST_SUITE_P(Output, Interrupted,
+                         ::testing::Values(Interrupt{SIGINT, "plan"}, Interrupt{SIGTERM, "plan"},
+                                           Interrupt{SIGHUP, "plan"}, Interrupt{SIGTERM, "simulate"}),
+                         interrupt_name);
+
+// --- no space, file-size limit ------------------------------------------------------------
+
+TEST(OutputResources, AFullDeviceIsExitOneWithTheReason) {
+  const fs::path dir = scratch("full");
+  for (const auto& args :
+       {with(kPaper, {"-o", "/dev/full"}),
+        std::vector<std::string>{"simulate", "--to", "0.06", "--duration", "1", "-o", "/dev/full"},
+        std::vector<std::string>{"params", "-o", "/dev/full"}}) {
+    const Child c = run(Spawn{args, dir});
+    EXPECT_EQ(c.status, 1) << c.err;
+    EXPECT_TRUE(c.out.empty());
+    EXPECT_NE(c.err.find("No space left on device"), std::string::npos) << c.err;
+  }
+  // stdout itself full: the same class of failure.
+  Spawn s{kPaper, dir};
+  s.stdout_path = "/dev/full";
+  const Child c = run(s);
+  EXPECT_EQ(c.status, 1) << c.err;
+  EXPECT_NE(c.err.find("standard output"), std::string::npos) << c.err;
+  EXPECT_TRUE(listing(dir).empty());
+  fs::remove_all(dir);
+}
+
+TEST(OutputResources, AFileSizeLimitIsExitOneWithTheOldFileKept) {
+  const fs::path dir = scratch("fsize");
+  std::ofstream(dir / "out.csv") << kKeep;
+  const auto before = listing(dir);
+  for (const auto& args :
+       {with(kPaper, {"-o", "out.csv"}), std::vector<std::string>{"simulate", "--to", "0.06", "--duration",
+                                                                  "1", "--rate", "10000", "-o", "out.csv"}}) {
+    Spawn s{args, dir};
+    s.file_size_limit = 64 * 1024;  // the outputs are ~250 kB and ~2 MB
+    const Child c = run(s);
+    EXPECT_EQ(c.signal, 0) << "killed by signal " << c.signal << " (SIGXFSZ not ignored?)";
+    EXPECT_EQ(c.status, 1) << c.err;
+    EXPECT_TRUE(c.out.empty());
+    EXPECT_NE(c.err.find("File too large"), std::string::npos) << c.err;
+    EXPECT_EQ(listing(dir), before);
+  }
+  // Through stdout redirected to a file (`> file` under `ulimit -f`).
+  Spawn s{kPaper, dir};
+  s.stdout_path = (dir / "redirected.csv").string();
+  s.file_size_limit = 64 * 1024;
+  const Child c = run(s);
+  EXPECT_EQ(c.signal, 0);
+  EXPECT_EQ(c.status, 1) << c.err;
+  EXPECT_NE(c.err.find("standard output"), std::string::npos) << c.err;
+  fs::remove_all(dir);
+}
+
+// --- names ----------------------------------------------------------------------------------
+
+TEST(OutputNames, ANameOfNameMaxBytesIsWritten) {
+  const fs::path dir = scratch("long");
+  const std::string name = std::string(NAME_MAX - 4, 'n') + ".csv";
+  const Child c = run(Spawn{with(kPaper, {"--rate", "100", "-o", name}), dir});
+  EXPECT_EQ(c.status, 0) << c.err;
+  const auto files = listing(dir);
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files.begin()->first, name);
+  EXPECT_EQ(files.begin()->second, run(Spawn{with(kPaper, {"--rate", "100"}), dir}).out);
+  fs::remove_all(dir);
+}
+
+TEST(OutputNames, ASymbolicLinkIsWrittenThroughToItsTarget) {
+  const fs::path dir = scratch("link");
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / "sub" / "real.csv") << kKeep;
+  fs::permissions(dir / "sub" / "real.csv", fs::perms(0640));
+  fs::create_symlink("sub/real.csv", dir / "link.csv");
+  const std::string expected = run(Spawn{with(kPaper, {"--rate", "100"}), dir}).out;
+  const Child c = run(Spawn{with(kPaper, {"--rate", "100", "-o", "link.csv"}), dir});
+  EXPECT_EQ(c.status, 0) << c.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.csv"));
+  EXPECT_EQ(fs::read_symlink(dir / "link.csv"), "sub/real.csv");
+  EXPECT_EQ(slurp(dir / "sub" / "real.csv"), expected);
+  EXPECT_EQ(fs::status(dir / "sub" / "real.csv").permissions() & fs::perms::all, fs::perms(0640));
+  EXPECT_EQ(listing(dir / "sub").size(), 1u);  // no temporary next to the target
+  EXPECT_EQ(listing(dir).size(), 2u);
+  fs::remove_all(dir);
+}
+
+TEST(OutputNames, DashIsStandardOutputForEveryCommand) {
+  const fs::path dir = scratch("dash");
+  const std::vector<std::string> sim{"simulate", "--to", "0.06", "--duration", "1", "--rate", "100"};
+  const std::vector<std::string> quick{"compare", "--quick", "--move",   "paper",
+                                       "--param", "Ks",      "--levels", "10"};
+  const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> pairs = {
+      {with(kPaper, {"--rate", "100"}), with(kPaper, {"--rate", "100", "-o", "-"})},
+      {with(kPaper, {"--rate", "100"}), with(kPaper, {"--rate", "100", "--output", "-"})},
+      {sim, with(sim, {"-o", "-"})},
+      {{"params"}, {"params", "-o", "-"}},
+      {with(quick, {"--csv", "-"}), with(quick, {"--csv", "-"})},
+      {quick, with(quick, {"--markdown", "-"})},
+  };
+  for (const auto& [plain, dash] : pairs) {
+    const Child a = run(Spawn{plain, dir}), b = run(Spawn{dash, dir});
+    EXPECT_EQ(a.status, 0) << a.err;
+    EXPECT_EQ(b.status, 0) << b.err;
+    EXPECT_FALSE(b.out.empty());
+    EXPECT_EQ(a.out, b.out);
+  }
+  EXPECT_TRUE(listing(dir).empty()) << "a file named '-' was written";
+  fs::remove_all(dir);
+}
+
+// --- memory -----------------------------------------------------------------------------------
+
+TEST(OutputResources, SimulatePeakMemoryDoesNotGrowWithTheRowCount) {
+  // 2e4 and 1e6 rows. Keeping every sample (as before streaming: ~100 B a row with the
+  // output times and references) would add ~100 MB; streaming adds only noise.
+  const fs::path dir = scratch("rss");
+  auto peak = [&dir](const char* hold) {
+    const Child c = run(Spawn{
+        {"simulate", "--to", "0.06", "--duration", "1", "--rate", "10000", "--hold", hold, "-o", "/dev/null"},
+        dir});
+    EXPECT_EQ(c.status, 0) << c.err;
+    return c.max_rss_kb;
+  };
+  const long small = peak("1"), large = peak("99");
+  EXPECT_LT(large - small, 16 * 1024)
+      << "peak RSS " << small << " kB for 2e4 rows, " << large << " kB for 1e6";
+  fs::remove_all(dir);
+}
+
+}  // namespace
