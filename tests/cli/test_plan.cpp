@@ -211,12 +211,12 @@ struct FailingBuf : std::streambuf {
   std::streamsize xsputn(const char*, std::streamsize) override { return 0; }
 };
 
-TEST(CliPlan, WriteFailureOnStdoutIsStatus2) {
+TEST(CliPlan, WriteFailureOnStdoutIsStatus1) {
   FailingBuf buf;
   std::ostream out(&buf);
   std::ostringstream err;
   const char* argv[] = {"flatarm", "plan", "--to", "0.06", "--duration", "1"};
-  EXPECT_EQ(cli::run(6, argv, out, err), 2);
+  EXPECT_EQ(cli::run(6, argv, out, err), 1);  // a resource failure, not bad input
   EXPECT_NE(err.str().find("cannot write"), std::string::npos) << err.str();
 }
 
