@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <new>
 #include <string>
 
 #include "command.hpp"
@@ -44,6 +45,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       if (sub->parsed()) return handler(out, err);
     err << "flatarm: no subcommand\n";
     return kExitUsage;
+  } catch (const std::bad_alloc&) {
+    err << "flatarm: out of memory\n";  // a resource failure, not an internal error
   } catch (const std::exception& e) { err << "flatarm: internal error: " << e.what() << "\n"; } catch (...) {
     err << "flatarm: internal error\n";
   }
