@@ -10,10 +10,12 @@
 #include <limits.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -282,6 +284,56 @@ TEST(OutputNames, DashIsStandardOutputForEveryCommand) {
     EXPECT_EQ(a.out, b.out);
   }
   EXPECT_TRUE(listing(dir).empty()) << "a file named '-' was written";
+  fs::remove_all(dir);
+}
+
+// --- input files ------------------------------------------------------------------------------
+
+TEST(InputFiles, AFifoThatNeverEndsIsCutAtTheCap) {
+  const fs::path dir = scratch("fifo");
+  const fs::path fifo = dir / "endless";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::signal(SIGPIPE, SIG_IGN);  // the writer learns of the reader's end from EPIPE
+  std::thread writer([&fifo] {
+    // Non-blocking open (ENXIO until the reader is there), so that a reader that never comes
+    // cannot hang the test; then blocking writes until the reader closes its end.
+    int fd = -1;
+    for (int i = 0; i < 30000 && fd < 0; ++i) {
+      fd = open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (fd < 0) return;
+    fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    const std::string chunk(65536, '1');
+    while (write(fd, chunk.data(), chunk.size()) > 0) {}
+    close(fd);
+  });
+  const Child c = run(Spawn{with(kPaper, {"--waypoints", "endless"}), dir});
+  writer.join();
+  EXPECT_EQ(c.status, 2) << c.err;
+  EXPECT_TRUE(c.out.empty());
+  EXPECT_NE(c.err.find("larger than 1 MiB"), std::string::npos) << c.err;
+  fs::remove_all(dir);
+}
+
+TEST(InputFiles, AByteOrderMarkIsAcceptedByBothFiles) {
+  const fs::path dir = scratch("bom");
+  const std::string bom = "\xEF\xBB\xBF";
+  std::ofstream(dir / "w.txt") << "0.03@0.5\n";
+  std::ofstream(dir / "w-bom.txt") << bom << "0.03@0.5\n";
+  std::ofstream(dir / "p.toml") << "Ks = 1.7\n";
+  std::ofstream(dir / "p-bom.toml") << bom << "Ks = 1.7\n";
+  const Child w = run(Spawn{with(kPaper, {"--rate", "100", "--waypoints", "w.txt"}), dir});
+  const Child wb = run(Spawn{with(kPaper, {"--rate", "100", "--waypoints", "w-bom.txt"}), dir});
+  EXPECT_EQ(w.status, 0) << w.err;
+  EXPECT_EQ(wb.status, 0) << wb.err;
+  EXPECT_EQ(w.out, wb.out);
+  const Child p = run(Spawn{with(kPaper, {"--rate", "100", "--params", "p.toml"}), dir});
+  const Child pb = run(Spawn{with(kPaper, {"--rate", "100", "--params", "p-bom.toml"}), dir});
+  EXPECT_EQ(p.status, 0) << p.err;
+  EXPECT_EQ(pb.status, 0) << pb.err;
+  EXPECT_EQ(p.out, pb.out);
+  EXPECT_NE(p.out, run(Spawn{with(kPaper, {"--rate", "100"}), dir}).out);  // the files were read
   fs::remove_all(dir);
 }
 
