@@ -72,7 +72,10 @@ FrictionMode decide(const Plant& plant, const PieceInput& u, double t, const Pla
   // piece (where the input is smooth), and the last resolved sample decides. The input's
   // change is taken from u itself; the link's from the exact Taylor series of its equation.
   const double s_min = 1024 * inset(t);
-  const double H = 0.5 * (u.b - t);
+  // Inside the piece, and short against the link's time scale 1/omega, where its series is
+  // accurate to ~(omega s)^7/7! (a larger s could only mislead when nothing smaller resolves).
+  const double omega = std::sqrt((std::fabs(plant.mgh) + plant.Ks) / plant.JL);
+  const double H = std::min(0.5 * (u.b - t), 0.25 / omega);
   if (!(H > s_min)) return FrictionMode::Stuck;  // no room: the next piece decides afresh
   const HeldLink link(plant, x);
   const double floor = 1e-13 * (std::fabs(tau0) + std::fabs(plant.Ks * x.alpha) + plant.fc);

@@ -196,9 +196,17 @@ bool Runner::emit_until(double t, const PlantState& x, bool inclusive) {
     out_.last = s;
     if (stream_ == nullptr) {
       out_.samples.push_back(s);
-    } else if (!stream_->sink(s)) {
-      return fail(ErrorCode::Stopped, "the sample sink stopped the run at t = " + at_time(ts));
+      continue;
     }
+    bool more = false;
+    try {
+      more = stream_->sink(s);
+    } catch (const std::bad_alloc&) {
+      throw;  // OutOfMemory, like any other allocation failure
+    } catch (const std::exception& e) {
+      return fail(ErrorCode::Stopped, std::string("the sample sink threw: ") + e.what());
+    }
+    if (!more) return fail(ErrorCode::Stopped, "the sample sink stopped the run at t = " + at_time(ts));
   }
   return true;
 }

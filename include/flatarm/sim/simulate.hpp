@@ -78,9 +78,10 @@ Simulation simulate(const Parameters<double>& plant, const Input& input, const P
 /// Output times given as a function and samples handed over one by one, so that a long run
 /// needs memory independent of its number of samples (Options::output_times is ignored).
 struct SampleStream {
-  std::uint64_t count{0};                      ///< number of output times (0: t0 and t_end)
-  std::function<double(std::uint64_t)> time;   ///< k-th output time: ascending, in [t0, t_end]
-  std::function<bool(const SimSample&)> sink;  ///< each sample in time order; false stops the run
+  std::uint64_t count{0};                     ///< number of output times (0: t0 and t_end)
+  std::function<double(std::uint64_t)> time;  ///< k-th output time: ascending, in [t0, t_end]
+  /// Each sample in time order; false (or an exception) stops the run with ErrorCode::Stopped.
+  std::function<bool(const SimSample&)> sink;
 };
 
 /// simulate() with the samples streamed to `stream.sink` instead of kept: the result's
