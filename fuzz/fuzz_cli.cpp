@@ -5,7 +5,8 @@
 //
 // Safety of the fuzzing machine: arguments that could name an output file (-o..., --output...,
 // or any short-option cluster containing 'o') or a path ('/') are dropped, so the fuzzer never
-// writes files; output to stdout is counted, not stored, and capped at 1 MiB (a move with 1e8 samples
+// writes files (but for `simulate`'s spool, an anonymous std::tmpfile the system removes); output
+// to stdout is counted, not stored, and capped at 1 MiB (a move with 1e8 samples
 // would otherwise take minutes per input): past the cap the stream fails like a full disk
 // and the run is not judged.
 
