@@ -34,7 +34,7 @@ if(TARGET flatarm_cli AND TARGET flatarm_cli_lib)
 
   # Output files and resources: signals mid-write, full device, file-size limit, names, memory.
   add_executable(test_badinput_output test_badinput_output.cpp)
-  target_link_libraries(test_badinput_output PRIVATE GTest::gtest GTest::gtest_main flatarm_warnings)
+  target_link_libraries(test_badinput_output PRIVATE flatarm::sim GTest::gtest GTest::gtest_main flatarm_warnings)
   target_compile_definitions(test_badinput_output PRIVATE FLATARM_EXE="$<TARGET_FILE:flatarm_cli>")
   add_dependencies(test_badinput_output flatarm_cli)
   gtest_discover_tests(test_badinput_output TEST_PREFIX badinput. PROPERTIES LABELS badinput)

@@ -15,6 +15,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +28,9 @@
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include "flatarm/generator.hpp"
+#include "flatarm/sim/sim.hpp"
 
 namespace fs = std::filesystem;
 
@@ -353,6 +359,49 @@ TEST(OutputResources, SimulatePeakMemoryDoesNotGrowWithTheRowCount) {
   const long small = peak("1"), large = peak("99");
   EXPECT_LT(large - small, 16 * 1024)
       << "peak RSS " << small << " kB for 2e4 rows, " << large << " kB for 1e6";
+  fs::remove_all(dir);
+}
+
+TEST(OutputResources, StreamedSimulateCsvIsTheKeptSimulationToTheBit) {
+  // `flatarm simulate --to 0.06 --duration 1 --rate 1000 --hold 1` against the library's
+  // simulate() keeping every sample (what the command did before it streamed), field by field.
+  const fs::path dir = scratch("bits");
+  const Child c =
+      run(Spawn{{"simulate", "--to", "0.06", "--duration", "1", "--rate", "1000", "--hold", "1"}, dir});
+  ASSERT_EQ(c.status, 0) << c.err;
+  const flatarm::Parameters<double> p = flatarm::Parameters<double>::table1();
+  flatarm::Generatord g;
+  ASSERT_TRUE(g.plan_rest_to_rest(p, 0.0, 0.06, 0.0, 1.0).ok());
+  flatarm::Sample<double> at{};
+  g.sample(0.0, at);
+  flatarm::sim::Options o;
+  for (int k = 0; k <= 2000; ++k)
+    o.output_times.push_back(std::fmin(0.0 + static_cast<double>(k) / 1000.0, 2.0));
+  const flatarm::sim::Simulation r =
+      flatarm::sim::simulate(p, flatarm::sim::feedforward_input(g),
+                             {at.x.theta, at.x.theta_dot, at.x.alpha, at.x.alpha_dot}, 0.0, 2.0, o);
+  ASSERT_TRUE(r.ok()) << r.error->message;
+  std::istringstream csv(c.out);
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t,theta,theta_dot,alpha,alpha_dot,y,voltage,y_ref,error");
+  std::size_t k = 0;
+  for (; std::getline(csv, line); ++k) {
+    ASSERT_LT(k, r.samples.size());
+    const flatarm::sim::SimSample& q = r.samples[k];
+    g.sample(q.t, at);
+    const double y = q.x.theta + q.x.alpha;
+    const double expected[] = {q.t, q.x.theta, q.x.theta_dot, q.x.alpha,  q.x.alpha_dot,
+                               y,   q.input,   at.y[0],       y - at.y[0]};
+    std::istringstream fields(line);
+    std::string f;
+    for (double e : expected) {
+      ASSERT_TRUE(std::getline(fields, f, ','));
+      const double v = std::strtod(f.c_str(), nullptr);
+      EXPECT_EQ(std::memcmp(&v, &e, sizeof v), 0) << "row " << k << ": " << f << " vs " << e;
+    }
+  }
+  EXPECT_EQ(k, r.samples.size());
   fs::remove_all(dir);
 }
 
