@@ -161,15 +161,17 @@ TEST_P(Interrupted, TheTemporaryIsRemovedAndTheOldFileKept) {
   const fs::path dir = scratch(std::string("signal-") + command + std::to_string(sig));
   std::ofstream(dir / "big.csv") << kKeep;
   const auto before = listing(dir);
-  // About 1e7 rows (over a GB): far from done when the temporary passes 1 MiB.
+  // 1e7 rows (about 1 GB; simulate 4e6 rows): far from done when the temporary passes 1 MiB,
+  // and bounded should the signal not stop it (the timeout then kills it).
   const std::vector<std::string> args =
       std::string(command) == "plan"
-          ? with(kPaper, {"--rate", "1e6", "--hold", "90", "-o", "big.csv"})
+          ? with(kPaper, {"--rate", "1e6", "--hold", "9", "-o", "big.csv"})
           : std::vector<std::string>{"simulate", "--to",   "0.06", "--duration", "1",      "--rate",
-                                     "1e5",      "--hold", "90",   "-o",         "big.csv"};
+                                     "1e5",      "--hold", "39",   "-o",         "big.csv"};
   Spawn s{args, dir};
   s.kill_signal = sig;
   s.kill_when = [&dir] { return temporary_size(dir) > (1u << 20); };
+  s.timeout_s = 20;
   const Child c = run(s);
   EXPECT_FALSE(c.timed_out);
   EXPECT_EQ(c.signal, sig) << "status " << c.status << ", stderr: " << c.err;  // killed by it, as usual
