@@ -11,6 +11,7 @@ add_library(flatarm_cli_lib STATIC
   number.cpp
   csv.cpp
   output_file.cpp
+  text_file.cpp
   params_io.cpp
   params_command.cpp
   plan_options.cpp
