@@ -5,10 +5,18 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "flatarm/jet.hpp"
 #include "flatarm/status.hpp"
 #include "flatarm/trajectory.hpp"
+
+// Keeps the table scaling out of build(): inlined there, GCC no longer vectorises its rows.
+#if defined(__GNUC__)
+#define FLATARM_NOINLINE __attribute__((noinline))
+#else
+#define FLATARM_NOINLINE
+#endif
 
 namespace flatarm {
 
@@ -115,6 +123,10 @@ struct PlanConstants {
   Scalar falling_low[N + 1][N + 1];               ///< [r][k] = k!/(k-r)! for k <= N
   Scalar hermite_inverse[N + 1][N + 1];           ///< kHermiteInverse<N> in Scalar
   Scalar derivative[kJetOrder + 1][kDegree + 1];  ///< [r][k] = (k+r)!/k!: factor of c_{k+r} in y^(r)
+  // falling_low and hermite_inverse with every entry twice: the two solves of a build run side
+  // by side, and a pair multiplies both lanes with one load.
+  Scalar falling_low_2[N + 1][N + 1][2];
+  Scalar hermite_inverse_2[N + 1][N + 1][2];
 
   static constexpr PlanConstants make() noexcept {
     PlanConstants pc{};
@@ -122,6 +134,11 @@ struct PlanConstants {
       pc.inv_factorial[r] = Scalar(1.0 / factorial(r));
       for (int k = 0; k <= N; ++k) pc.falling_low[r][k] = Scalar(falling(k, r));
       for (int j = 0; j <= N; ++j) pc.hermite_inverse[r][j] = Scalar(kHermiteInverse<N>.a[r][j]);
+      for (int j = 0; j <= N; ++j)
+        for (int l = 0; l < 2; ++l) {
+          pc.falling_low_2[r][j][l] = pc.falling_low[r][j];
+          pc.hermite_inverse_2[r][j][l] = pc.hermite_inverse[r][j];
+        }
     }
     for (int r = 0; r <= kJetOrder; ++r)
       for (int k = 0; k <= kDegree; ++k)
@@ -154,6 +171,103 @@ constexpr std::array<Scalar, 2 * N + 2> hermite_coefficients(const std::array<Sc
     c[N + 1 + j] = s;
   }
   return c;
+}
+
+/// hermite_coefficients(lo, hi) into c and hermite_coefficients(lo_rev, hi_rev) into e at once:
+/// the same operations in the same order for each coefficient (so the same bits), the two
+/// solves side by side in the last index, so that each step is one two-lane operation.
+template <class Scalar, int N>
+constexpr void hermite_coefficients_both(const std::array<Scalar, N + 1>& lo,
+                                         const std::array<Scalar, N + 1>& hi,
+                                         const std::array<Scalar, N + 1>& lo_rev,
+                                         const std::array<Scalar, N + 1>& hi_rev,
+                                         std::array<Scalar, 2 * N + 2>& c,
+                                         std::array<Scalar, 2 * N + 2>& e) noexcept {
+  constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
+  Scalar low[N + 1][2]{};
+  for (int r = 0; r <= N; ++r) {
+    low[r][0] = lo[r] * pc.inv_factorial[r];
+    low[r][1] = lo_rev[r] * pc.inv_factorial[r];
+  }
+  Scalar rhs[N + 1][2]{};
+  for (int r = 0; r <= N; ++r) {
+    Scalar known[2] = {Scalar(0), Scalar(0)};
+    for (int k = r; k <= N; ++k) {
+      known[0] += pc.falling_low_2[r][k][0] * low[k][0];
+      known[1] += pc.falling_low_2[r][k][1] * low[k][1];
+    }
+    rhs[r][0] = hi[r] - known[0];
+    rhs[r][1] = hi_rev[r] - known[1];
+  }
+  for (int r = 0; r <= N; ++r) {
+    c[r] = low[r][0];
+    e[r] = low[r][1];
+  }
+  for (int j = 0; j <= N; ++j) {
+    Scalar up[2] = {Scalar(0), Scalar(0)};
+    for (int r = 0; r <= N; ++r) {
+      up[0] += pc.hermite_inverse_2[j][r][0] * rhs[r][0];
+      up[1] += pc.hermite_inverse_2[j][r][1] * rhs[r][1];
+    }
+    c[N + 1 + j] = up[0];
+    e[N + 1 + j] = up[1];
+  }
+}
+
+template <class Scalar>
+constexpr Scalar pow2(int n) noexcept {
+  Scalar p = Scalar(1);
+  for (int i = 0; i < n; ++i) p *= Scalar(2);
+  return p;
+}
+
+/// True when no entry of the derivative tables, c_{k+r} (k+r)!/k! T^-r and the same of e, nor
+/// the sum of two of them, can overflow: sum |c_k|, sum |e_k| and every factor at most
+/// 2^(emax/2 - 8). Then planning needs no check of its tables (and no copy of them).
+template <class Scalar, int N>
+constexpr bool products_stay_finite(const std::array<Scalar, 2 * N + 2>& c,
+                                    const std::array<Scalar, 2 * N + 2>& e, Scalar inv_T) noexcept {
+  constexpr Scalar bound = pow2<Scalar>(std::numeric_limits<Scalar>::max_exponent / 2 - 8);
+  // The largest factor is (2N+1)!/(2N+1-4)! max(1, T^-4) < 2^12 max(1, T^-4) for N <= 8.
+  const Scalar t = inv_T > Scalar(1) ? inv_T : Scalar(1);
+  bool ok = t * t * t * t <= bound / Scalar(4096);
+  // The sum bounds every term, and is NaN or inf when one of them is.
+  Scalar sc = Scalar(0), se = Scalar(0);
+  for (int k = 0; k < 2 * N + 2; ++k) {
+    sc += std::fabs(c[k]);
+    se += std::fabs(e[k]);
+  }
+  return ok && sc <= bound && se <= bound;
+}
+
+/// Every derivative zero at both ends and the positions apart: the rest-to-rest move.
+template <class Scalar, int N>
+constexpr bool is_rest_to_rest(const std::array<Scalar, N + 1>& from,
+                               const std::array<Scalar, N + 1>& to) noexcept {
+  bool rest = from[0] != to[0];
+  for (int r = 1; r <= N; ++r) rest = rest && from[r] == Scalar(0) && to[r] == Scalar(0);
+  return rest;
+}
+
+/// hermite_coefficients for both expansions of a rest-to-rest move. The right-hand side is
+/// (hi[0] - lo[0], 0, ..., 0), so the upper half is one column of the inverse times the
+/// height, and the solve's sums add only zeros to it: the result is the same to the bit, in
+/// 2N + 2 products instead of two solves. @see Eq. (17).
+template <class Scalar, int N>
+constexpr void rest_to_rest_coefficients(const std::array<Scalar, N + 1>& lo,
+                                         const std::array<Scalar, N + 1>& hi,
+                                         std::array<Scalar, 2 * N + 2>& c,
+                                         std::array<Scalar, 2 * N + 2>& e) noexcept {
+  constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
+  for (int r = 0; r <= N; ++r) {
+    c[r] = lo[r] * pc.inv_factorial[r];
+    e[r] = ((r % 2 == 0) ? hi[r] : -hi[r]) * pc.inv_factorial[r];  // q(x) = p(1 - x)
+  }
+  const Scalar up = hi[0] - lo[0], down = lo[0] - hi[0];
+  for (int j = 0; j <= N; ++j) {
+    c[N + 1 + j] = pc.hermite_inverse[j][0] * up;
+    e[N + 1 + j] = pc.hermite_inverse[j][0] * down;
+  }
 }
 
 }  // namespace detail
@@ -198,36 +312,44 @@ class BoundaryPolynomial {
     if (!std::isfinite(T) || !std::isfinite(inv_T) || !(T > Scalar(0))) return Result::EmptyInterval;
 
     // Derivatives with respect to delta: d^r y / d delta^r = T^r y^(r).
-    Boundary lo{}, hi{}, lo_rev{}, hi_rev{};
+    Boundary lo{}, hi{};
     Scalar Tr = Scalar(1);
     for (int r = 0; r <= N; ++r) {
       lo[r] = from[r] * Tr;
       hi[r] = to[r] * Tr;
-      // q(x) = p(1 - x): q^(r)(0) = (-1)^r p^(r)(1), q^(r)(1) = (-1)^r p^(r)(0).
-      lo_rev[r] = (r % 2 == 0) ? hi[r] : -hi[r];
-      hi_rev[r] = (r % 2 == 0) ? lo[r] : -lo[r];
       Tr *= T;
     }
-    const Coefficients c = detail::hermite_coefficients<Scalar, N>(lo, hi);
-    const Coefficients e = detail::hermite_coefficients<Scalar, N>(lo_rev, hi_rev);
-
-    Tables fwd{}, bwd{};
-    Scalar inv_Tr = Scalar(1);
-    Scalar probe = Scalar(0);  // v * 0 is 0 for finite v and NaN for inf or NaN: one check for all
-    for (int r = 0; r <= kJetOrder; ++r) {
-      const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
-      for (int k = 0; k + r <= kDegree; ++k) {
-        const Scalar f = detail::kPlanConstants<Scalar, N>.derivative[r][k] * inv_Tr;
-        fwd[r][k] = c[k + r] * f;
-        bwd[r][k] = sign * e[k + r] * f;
-        probe += (fwd[r][k] + bwd[r][k]) * Scalar(0);
+    // c expands p about delta = 0, e expands q(x) = p(1 - x) about x = 0, both by the Hermite
+    // solve, so that each reproduces its own end jet exactly.
+    Coefficients c, e;
+    if (detail::is_rest_to_rest<Scalar, N>(from, to)) {
+      detail::rest_to_rest_coefficients<Scalar, N>(lo, hi, c, e);
+    } else {
+      Boundary lo_rev{}, hi_rev{};
+      for (int r = 0; r <= N; ++r) {
+        // q^(r)(0) = (-1)^r p^(r)(1), q^(r)(1) = (-1)^r p^(r)(0).
+        lo_rev[r] = (r % 2 == 0) ? hi[r] : -hi[r];
+        hi_rev[r] = (r % 2 == 0) ? lo[r] : -lo[r];
       }
-      inv_Tr *= inv_T;
+      detail::hermite_coefficients_both<Scalar, N>(lo, hi, lo_rev, hi_rev, c, e);
     }
-    if (!std::isfinite(probe)) return Result::NonFiniteBoundary;
+
+    if (detail::products_stay_finite<Scalar, N>(c, e, inv_T)) {
+      // No table entry can overflow: build in place (a copy of the tables costs as much as
+      // computing them).
+      scale(c, e, inv_T, fwd_, bwd_);
+    } else {
+      Tables fwd, bwd;
+      scale(c, e, inv_T, fwd, bwd);
+      // v * 0 is 0 for finite v and NaN for inf or NaN: one check for all.
+      Scalar probe = Scalar(0);
+      for (int r = 0; r <= kJetOrder; ++r)
+        for (int k = 0; k + r <= kDegree; ++k) probe += (fwd[r][k] + bwd[r][k]) * Scalar(0);
+      if (!std::isfinite(probe)) return Result::NonFiniteBoundary;
+      fwd_ = fwd;
+      bwd_ = bwd;
+    }
     coefficients_ = c;
-    fwd_ = fwd;
-    bwd_ = bwd;
     t1_ = t1;
     t2_ = t2;
     inv_T_ = inv_T;
@@ -283,6 +405,35 @@ class BoundaryPolynomial {
  private:
   friend struct detail::BatchAccess;
   using Tables = std::array<Coefficients, kJetOrder + 1>;
+
+  /// Row r of each table: the coefficients from k = r on, times (k+r)!/k! T^-r, zero past the
+  /// degree. One row per instantiation, so that every loop has a compile-time length and
+  /// vectorises (the plain double loop ran scalar and was two thirds of the build).
+  FLATARM_NOINLINE static void scale(const Coefficients& c, const Coefficients& e, Scalar inv_T, Tables& fwd,
+                                     Tables& bwd) noexcept {
+    scale_rows<0>(c.data(), e.data(), Scalar(1), inv_T, fwd, bwd);
+  }
+
+  template <int r>
+  static void scale_rows(const Scalar* __restrict c, const Scalar* __restrict e, Scalar inv_Tr, Scalar inv_T,
+                         Tables& fwd, Tables& bwd) noexcept {
+    if constexpr (r <= kJetOrder) {
+      constexpr const detail::PlanConstants<Scalar, N>& pc = detail::kPlanConstants<Scalar, N>;
+      constexpr Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
+      Scalar* __restrict f = fwd[r].data();
+      Scalar* __restrict b = bwd[r].data();
+      for (int k = 0; k + r <= kDegree; ++k) {
+        const Scalar factor = pc.derivative[r][k] * inv_Tr;
+        f[k] = c[k + r] * factor;
+        b[k] = sign * e[k + r] * factor;
+      }
+      for (int k = kDegree + 1 - r; k <= kDegree; ++k) {
+        f[k] = Scalar(0);
+        b[k] = Scalar(0);
+      }
+      scale_rows<r + 1>(c, e, inv_Tr * inv_T, inv_T, fwd, bwd);
+    }
+  }
 
   static void jet(const Tables& tab, Scalar x, Jet<Scalar>& out) noexcept { jet_from<0>(tab, x, out); }
 
