@@ -1,16 +1,23 @@
 #pragma once
 /// @file batch.hpp
 /// A whole trajectory at once: Generator::sample at many times, written into a caller-owned
-/// Eigen table with one column per quantity. Same formulas as the per-sample path, evaluated
-/// a block of samples at a time so that Eigen vectorises them (its array sin/cos for float;
-/// Eigen 3.4 has no vectorised double sin/cos, so double calls the scalar ones, which GCC
-/// fuses into one sincos). The jet is by Horner here (fewest operations: throughput), by
-/// Estrin in the sample (shortest chain: latency). Nothing is allocated: the block scratch
-/// lives on the stack.
+/// Eigen table with one column per quantity. The jet by Horner (fewest operations:
+/// throughput; the sample uses Estrin, the shortest chain: latency), then the inverse kernel
+/// of inverse.hpp on Eigen array blocks, so that Eigen vectorises it. Nothing is allocated:
+/// the block scratch lives on the stack.
+///
+/// sin and cos: with FLATARM_USE_SLEEF (the flatarm::batch CMake target defines it and links
+/// SLEEF) SLEEF's vectorised sincos (u10: at most 1 ulp), for the widest vector the compiler
+/// targets (its dispatcher picks the CPU's best 128-bit version at run time); without it
+/// Eigen's for float and the scalar ones for double (Eigen 3.4 has no vectorised double sin/cos).
 
 #include <Eigen/Core>
 #include <cmath>
 #include <type_traits>
+
+#if defined(FLATARM_USE_SLEEF)
+#include <sleef.h>
+#endif
 
 #include "flatarm/generator.hpp"
 
@@ -62,6 +69,74 @@ struct BatchAccess {
 template <class Scalar>
 inline constexpr int kBatchBlock = 64 / static_cast<int>(sizeof(Scalar));
 
+/// fc sgn(v) lane by lane, as inverse.hpp's select.
+template <class S, int R>
+struct Coulomb<Eigen::Array<S, R, 1>> {
+  using V = Eigen::Array<S, R, 1>;
+  static V term(const V& v, S fc) noexcept {
+    return (v > S(0)).select(V::Constant(fc), (v < S(0)).select(V::Constant(-fc), V::Zero()));
+  }
+};
+
+/// s = sin y, c = cos y for a block of B samples (B a multiple of the vector width).
+template <class Scalar, int B>
+inline void sincos_block(const Eigen::Array<Scalar, B, 1>& y, Eigen::Array<Scalar, B, 1>& s,
+                         Eigen::Array<Scalar, B, 1>& c) noexcept {
+#if defined(FLATARM_USE_SLEEF) && defined(__AVX512F__)
+  if constexpr (std::is_same<Scalar, double>::value) {
+    for (int k = 0; k < B; k += 8) {
+      const Sleef___m512d_2 r = Sleef_sincosd8_u10avx512f(_mm512_loadu_pd(y.data() + k));
+      _mm512_storeu_pd(s.data() + k, r.x);
+      _mm512_storeu_pd(c.data() + k, r.y);
+    }
+  } else {
+    for (int k = 0; k < B; k += 16) {
+      const Sleef___m512_2 r = Sleef_sincosf16_u10avx512f(_mm512_loadu_ps(y.data() + k));
+      _mm512_storeu_ps(s.data() + k, r.x);
+      _mm512_storeu_ps(c.data() + k, r.y);
+    }
+  }
+#elif defined(FLATARM_USE_SLEEF) && defined(__AVX2__) && defined(__FMA__)
+  if constexpr (std::is_same<Scalar, double>::value) {
+    for (int k = 0; k < B; k += 4) {
+      const Sleef___m256d_2 r = Sleef_sincosd4_u10avx2(_mm256_loadu_pd(y.data() + k));
+      _mm256_storeu_pd(s.data() + k, r.x);
+      _mm256_storeu_pd(c.data() + k, r.y);
+    }
+  } else {
+    for (int k = 0; k < B; k += 8) {
+      const Sleef___m256_2 r = Sleef_sincosf8_u10avx2(_mm256_loadu_ps(y.data() + k));
+      _mm256_storeu_ps(s.data() + k, r.x);
+      _mm256_storeu_ps(c.data() + k, r.y);
+    }
+  }
+#elif defined(FLATARM_USE_SLEEF) && defined(__SSE2__)
+  if constexpr (std::is_same<Scalar, double>::value) {
+    for (int k = 0; k < B; k += 2) {
+      const Sleef___m128d_2 r = Sleef_sincosd2_u10(_mm_loadu_pd(y.data() + k));
+      _mm_storeu_pd(s.data() + k, r.x);
+      _mm_storeu_pd(c.data() + k, r.y);
+    }
+  } else {
+    for (int k = 0; k < B; k += 4) {
+      const Sleef___m128_2 r = Sleef_sincosf4_u10(_mm_loadu_ps(y.data() + k));
+      _mm_storeu_ps(s.data() + k, r.x);
+      _mm_storeu_ps(c.data() + k, r.y);
+    }
+  }
+#else
+  if constexpr (std::is_same<Scalar, float>::value) {
+    s = y.sin();
+    c = y.cos();
+  } else {
+    for (int k = 0; k < B; ++k) {
+      s[k] = std::sin(y[k]);
+      c[k] = std::cos(y[k]);
+    }
+  }
+#endif
+}
+
 /// Keeps a parameter out of template deduction (std::type_identity is C++20).
 template <class T>
 struct NoDeduce {
@@ -71,7 +146,8 @@ struct NoDeduce {
 }  // namespace detail
 
 /// Writes gen.sample(t[i]) into row i of out, for i < min(t.size(), out.rows()); returns that
-/// count. Row i equals the per-sample result to round-off (the float sin/cos are Eigen's).
+/// count. Row i equals the per-sample result to round-off (Horner for Estrin, and the
+/// vectorised sin/cos).
 /// t may be any Eigen array expression (e.g. LinSpaced), read a block at a time. A block lying
 /// wholly before, inside one half of, or after the move is vectorised; a block that straddles
 /// t1, the midpoint or t2, or holds a non-finite time, and the last n % block rows, go through
@@ -135,39 +211,21 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
       continue;
     }
 
-    // The inverse, term for term as in inverse.hpp. @see Eq. (9), (10).
+    // The inverse: inverse.hpp's kernel on the block. @see Eq. (9), (10).
     Block s, c;
-    if constexpr (std::is_same<Scalar, float>::value) {
-      s = y[0].sin();
-      c = y[0].cos();
-    } else {
-      for (int k = 0; k < B; ++k) {
-        s[k] = std::sin(y[0][k]);
-        c[k] = std::cos(y[0][k]);
-      }
-    }
-    const Scalar A = md.alpha_per_sin, Bj = md.alpha_per_yddot;
-    const Block Ay1 = A * y[1];
-    const Block spring = md.mgh * s - md.JL * y[2];
-    const Block alpha_dot = c * Ay1 - Bj * y[3];
-    const Block alpha_ddot = (c * (A * y[2]) - s * (Ay1 * y[1])) - Bj * y[4];
-    const Block theta_dot = y[1] - alpha_dot;
-    const Block theta_ddot = y[2] - alpha_ddot;
-    Block coulomb;
-    for (int k = 0; k < B; ++k)
-      coulomb[k] = theta_dot[k] > Scalar(0) ? md.fc : (theta_dot[k] < Scalar(0) ? -md.fc : Scalar(0));
-    const Block torque = (md.Jh * theta_ddot + (md.b * theta_dot - spring)) + coulomb;
+    detail::sincos_block<Scalar, B>(y[0], s, c);
+    MotionState<Block> x;
+    inverse_kernel(md, y[0], y[1], y[2], y[3], y[4], s, c, x);
     for (int r = 0; r <= kJetOrder; ++r) col(static_cast<BatchColumn>(r)) = y[r];
-    const Block alpha = spring * md.inv_Ks;
-    col(BatchColumn::theta) = y[0] - alpha;
-    col(BatchColumn::theta_dot) = theta_dot;
-    col(BatchColumn::alpha) = alpha;
-    col(BatchColumn::alpha_dot) = alpha_dot;
-    col(BatchColumn::theta_ddot) = theta_ddot;
-    col(BatchColumn::alpha_ddot) = alpha_ddot;
-    col(BatchColumn::torque) = torque;
-    col(BatchColumn::current) = torque * md.amps_per_nm;
-    col(BatchColumn::voltage) = md.volts_per_nm * torque + md.k_emf * theta_dot;
+    col(BatchColumn::theta) = x.theta;
+    col(BatchColumn::theta_dot) = x.theta_dot;
+    col(BatchColumn::alpha) = x.alpha;
+    col(BatchColumn::alpha_dot) = x.alpha_dot;
+    col(BatchColumn::theta_ddot) = x.theta_ddot;
+    col(BatchColumn::alpha_ddot) = x.alpha_ddot;
+    col(BatchColumn::torque) = x.torque;
+    col(BatchColumn::current) = x.current;
+    col(BatchColumn::voltage) = x.voltage;
   }
   one_by_one(i0, n - i0);
   return n;

@@ -20,12 +20,14 @@
 namespace flatarm {
 
 /// One sample of a feed-forward: time, flat-output jet, states and inputs, phase.
+/// No default member initialisers: sample() writes every member, and zeroing them first in
+/// every control cycle is measurable (docs/performance.md); `Sample s{}` zeros them.
 template <class Scalar, class Flat, class State>
 struct BasicSample {
-  Scalar t{};
-  Flat y{};     ///< flat output and its derivatives up to order 4
-  State x{};    ///< states and inputs from the inverse
-  Phase phase{Phase::Before};
+  Scalar t;
+  Flat y;   ///< flat output and its derivatives up to order 4
+  State x;  ///< states and inputs from the inverse
+  Phase phase;
 };
 
 /// Trajectory + arm model. Real-time: sample() is one trajectory evaluation and one inverse.

@@ -157,16 +157,16 @@ flatarm_result plan_rest_to_rest(typename CTypes<S>::Gen* gen, const typename CT
   return plan<S>(gen, p, from, to, t1, t2, bad);
 }
 
-// Generator::sample's two steps, into locals that need no zeroing: a value-initialised
-// flatarm::Sample would cost a memset of 60 bytes per call, about 60 instructions on a
-// Cortex-M4, a sixth of the sample. tests/capi checks the result against Generator::sample.
+// Generator::sample into a local that is not zeroed first (Sample has no default member
+// initialisers; zeroing it would be a memset of 60 bytes per call, about 60 instructions on
+// a Cortex-M4, a sixth of the sample), then copied member by member into the C struct.
 template <class S>
 flatarm_phase sample(const typename CTypes<S>::Gen* gen, S t, typename CTypes<S>::Values* out) noexcept {
-  const flatarm::Generator<S>& g = state<S>(gen);
-  flatarm::Jet<S> y;  // written whole by evaluate()
-  flatarm::MotionState<S> x;
-  const flatarm::Phase phase = g.polynomial().evaluate(t, y);
-  flatarm::inverse(g.model(), y, x);
+  flatarm::Sample<S> s;  // written whole by sample()
+  state<S>(gen).sample(t, s);
+  const flatarm::Jet<S>& y = s.y;
+  const flatarm::MotionState<S>& x = s.x;
+  const flatarm::Phase phase = s.phase;
   out->t = t;
   for (int r = 0; r < FLATARM_JET_SIZE; ++r) out->y[r] = y[r];
   out->theta = x.theta;

@@ -1,6 +1,7 @@
 # Batch evaluation (include/flatarm/batch.hpp) and a smoke test of flatarm_bench.
 add_executable(test_batch test_batch.cpp)
-target_link_libraries(test_batch PRIVATE flatarm_test_support flatarm_alloc_counter)
+include(${PROJECT_SOURCE_DIR}/cmake/flatarm_batch.cmake)
+target_link_libraries(test_batch PRIVATE flatarm_test_support flatarm_alloc_counter flatarm::batch)
 gtest_discover_tests(test_batch PROPERTIES LABELS bench)
 
 # The bench's --quick run writes complete JSON with finite numbers (no timing thresholds).
