@@ -19,6 +19,28 @@
 #include <sleef.h>
 #endif
 
+// Built for baseline x86-64 (no -mavx2), the batch still runs its blocks in AVX2 + FMA when
+// the CPU has them: one function compiled for that target (GCC/Clang target attribute) and
+// chosen at run time. Its vector code is GCC vector extensions, which Eigen's compile-time
+// packet choice cannot give, and its sin/cos SLEEF's AVX2 version (which sleef.h declares
+// only when the whole translation unit targets AVX).
+#if defined(FLATARM_USE_SLEEF) && defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX__)
+#define FLATARM_BATCH_AVX2 1
+#include <immintrin.h>
+
+#include <cstring>
+extern "C" {
+struct flatarm_sleef_m256d_2 {
+  __m256d x, y;
+};
+struct flatarm_sleef_m256_2 {
+  __m256 x, y;
+};
+flatarm_sleef_m256d_2 Sleef_sincosd4_u10avx2(__m256d);
+flatarm_sleef_m256_2 Sleef_sincosf8_u10avx2(__m256);
+}
+#endif
+
 #include "flatarm/generator.hpp"
 
 namespace flatarm {
@@ -73,8 +95,8 @@ inline constexpr int kBatchBlock = 64 / static_cast<int>(sizeof(Scalar));
 template <class S, int R>
 struct Coulomb<Eigen::Array<S, R, 1>> {
   using V = Eigen::Array<S, R, 1>;
-  static V term(const V& v, S fc) noexcept {
-    return (v > S(0)).select(V::Constant(fc), (v < S(0)).select(V::Constant(-fc), V::Zero()));
+  static void term(const V& v, S fc, V& out) noexcept {
+    out = (v > S(0)).select(V::Constant(fc), (v < S(0)).select(V::Constant(-fc), V::Zero()));
   }
 };
 
@@ -137,6 +159,94 @@ inline void sincos_block(const Eigen::Array<Scalar, B, 1>& y, Eigen::Array<Scala
 #endif
 }
 
+#if defined(FLATARM_BATCH_AVX2)
+namespace avx2 {
+
+typedef double v4d __attribute__((vector_size(32)));
+typedef float v8f __attribute__((vector_size(32)));
+template <class Scalar>
+using Vec = typename std::conditional<std::is_same<Scalar, double>::value, v4d, v8f>::type;
+
+inline bool available() noexcept { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+
+__attribute__((target("avx2,fma"))) inline void sincos(v4d y, v4d& s, v4d& c) noexcept {
+  const flatarm_sleef_m256d_2 r = Sleef_sincosd4_u10avx2(reinterpret_cast<__m256d>(y));
+  s = reinterpret_cast<v4d>(r.x);
+  c = reinterpret_cast<v4d>(r.y);
+}
+__attribute__((target("avx2,fma"))) inline void sincos(v8f y, v8f& s, v8f& c) noexcept {
+  const flatarm_sleef_m256_2 r = Sleef_sincosf8_u10avx2(reinterpret_cast<__m256>(y));
+  s = reinterpret_cast<v8f>(r.x);
+  c = reinterpret_cast<v8f>(r.y);
+}
+
+/// x was just stored by Eigen's 128-bit code: loaded in the same halves, the loads take the
+/// stores' data directly (one 256-bit load over two 128-bit stores waits for them to retire).
+__attribute__((target("avx2,fma"))) inline void load_halves(const double* p, v4d& v) noexcept {
+  v = reinterpret_cast<v4d>(
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2), 1));
+}
+__attribute__((target("avx2,fma"))) inline void load_halves(const float* p, v8f& v) noexcept {
+  v = reinterpret_cast<v8f>(
+      _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p)), _mm_loadu_ps(p + 4), 1));
+}
+
+/// One block of the batch in AVX2 + FMA: the jet from the Horner tables at x (the normalised
+/// time of that half of the move), then the inverse kernel; column c of the block at col[c].
+template <class Scalar, std::size_t M, int B>
+__attribute__((target("avx2,fma"))) void block(const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab,
+                                               const Scalar* x, const Model<Scalar>& md,
+                                               Scalar* const (&col)[kBatchColumns]) noexcept {
+  using V = Vec<Scalar>;
+  constexpr int L = static_cast<int>(sizeof(V) / sizeof(Scalar));
+  constexpr int degree = static_cast<int>(M) - 1;
+  static_assert(B % L == 0, "a block is whole vectors");
+  for (int k = 0; k < B; k += L) {
+    V xv;
+    load_halves(x + k, xv);
+    V y[kJetOrder + 1];
+    for (int r = 0; r <= kJetOrder; ++r) {
+      const int top = degree - r;
+      V acc = V{} + (top >= 0 ? tab[r][static_cast<std::size_t>(top < 0 ? 0 : top)] : Scalar(0));
+      for (int j = top - 1; j >= 0; --j) acc = acc * xv + tab[r][static_cast<std::size_t>(j)];
+      y[r] = acc;
+    }
+    V s, c;
+    sincos(y[0], s, c);
+    MotionState<V> st;
+    inverse_kernel(md, y[0], y[1], y[2], y[3], y[4], s, c, st);
+    const V out[kBatchColumns] = {y[0],          y[1],         y[2],       y[3],         y[4],
+                                  st.theta,      st.theta_dot, st.alpha,   st.alpha_dot, st.theta_ddot,
+                                  st.alpha_ddot, st.torque,    st.current, st.voltage};
+    for (int q = 0; q < kBatchColumns; ++q) std::memcpy(col[q] + k, &out[q], sizeof(V));
+  }
+}
+
+}  // namespace avx2
+
+/// fc sgn(v) lane by lane on a GCC vector: the comparisons give all-ones lanes.
+template <>
+struct Coulomb<avx2::v4d> {
+  template <class Scalar>
+  static void term(const avx2::v4d& v, Scalar fc, avx2::v4d& out) noexcept {
+    typedef long long m4 __attribute__((vector_size(32)));
+    const m4 pos = v > 0.0, neg = v < 0.0;
+    const avx2::v4d f = avx2::v4d{} + fc;
+    out = reinterpret_cast<avx2::v4d>((reinterpret_cast<m4>(f) & pos) | (reinterpret_cast<m4>(-f) & neg));
+  }
+};
+template <>
+struct Coulomb<avx2::v8f> {
+  template <class Scalar>
+  static void term(const avx2::v8f& v, Scalar fc, avx2::v8f& out) noexcept {
+    typedef int m8 __attribute__((vector_size(32)));
+    const m8 pos = v > 0.0f, neg = v < 0.0f;
+    const avx2::v8f f = avx2::v8f{} + fc;
+    out = reinterpret_cast<avx2::v8f>((reinterpret_cast<m8>(f) & pos) | (reinterpret_cast<m8>(-f) & neg));
+  }
+};
+#endif
+
 /// Keeps a parameter out of template deduction (std::type_identity is C++20).
 template <class T>
 struct NoDeduce {
@@ -177,6 +287,9 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
     }
   };
 
+#if defined(FLATARM_BATCH_AVX2)
+  const bool avx2 = detail::avx2::available();
+#endif
   Eigen::Index i0 = 0;
   for (; i0 + B <= n; i0 += B) {
     const Block tb = t.derived().template segment<B>(i0);
@@ -195,6 +308,22 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
         for (int k = top - 1; k >= 0; --k) y[r] = y[r] * x + tab[r][k];
       }
     };
+    // The whole block in AVX2 + FMA when the CPU has it (see FLATARM_BATCH_AVX2); false if not.
+    auto avx2_block = [&](const auto& tab, const Block& x) {
+#if defined(FLATARM_BATCH_AVX2)
+      if (avx2) {
+        Scalar* const cols[kBatchColumns] = {
+            &out(i0, 0), &out(i0, 1), &out(i0, 2), &out(i0, 3),  &out(i0, 4),  &out(i0, 5),  &out(i0, 6),
+            &out(i0, 7), &out(i0, 8), &out(i0, 9), &out(i0, 10), &out(i0, 11), &out(i0, 12), &out(i0, 13)};
+        detail::avx2::block<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols);
+        return true;
+      }
+#else
+      (void)tab;
+      (void)x;
+#endif
+      return false;
+    };
     if (!std::isfinite(tb.sum())) {
       one_by_one(i0, B);
       continue;
@@ -203,9 +332,13 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
     } else if (lo > t2) {
       fill(poly.end_jet());
     } else if (lo >= t1 && (hi - t1) * inv_T <= Scalar(0.5)) {
-      horner(detail::BatchAccess::forward(poly), (tb - t1) * inv_T);
+      const Block x = (tb - t1) * inv_T;
+      if (avx2_block(detail::BatchAccess::forward(poly), x)) continue;
+      horner(detail::BatchAccess::forward(poly), x);
     } else if (hi <= t2 && (lo - t1) * inv_T > Scalar(0.5)) {
-      horner(detail::BatchAccess::backward(poly), (t2 - tb) * inv_T);
+      const Block x = (t2 - tb) * inv_T;
+      if (avx2_block(detail::BatchAccess::backward(poly), x)) continue;
+      horner(detail::BatchAccess::backward(poly), x);
     } else {
       one_by_one(i0, B);
       continue;

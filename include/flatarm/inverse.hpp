@@ -45,12 +45,12 @@ constexpr Scalar sgn(Scalar v) noexcept {
 namespace detail {
 
 /// fc sgn(v) on one value: a select (cheaper than sgn's compare-convert-multiply, and it is on
-/// the critical path). batch.hpp specialises it for Eigen arrays.
+/// the critical path). batch.hpp specialises it for Eigen arrays and vectors.
 template <class V>
 struct Coulomb {
   template <class Scalar>
-  static V term(const V& v, Scalar fc) noexcept {
-    return v > Scalar(0) ? fc : (v < Scalar(0) ? -fc : Scalar(0));
+  static void term(const V& v, Scalar fc, V& out) noexcept {
+    out = v > Scalar(0) ? fc : (v < Scalar(0) ? -fc : Scalar(0));
   }
 };
 
@@ -77,7 +77,8 @@ inline void inverse_kernel(const Model<Scalar>& md, const V& y0, const V& y1, co
   x.theta_dot = y1 - x.alpha_dot;
   x.theta_ddot = y2 - x.alpha_ddot;
   // Motor equation solved for tau.
-  const V coulomb = detail::Coulomb<V>::term(x.theta_dot, md.fc);
+  V coulomb;  // an out-parameter: a vector V returned by value would change the ABI
+  detail::Coulomb<V>::term(x.theta_dot, md.fc, coulomb);
   x.torque = (md.Jh * x.theta_ddot + (md.b * x.theta_dot - spring)) + coulomb;
   x.current = x.torque * md.amps_per_nm;
   x.voltage = md.volts_per_nm * x.torque + md.k_emf * x.theta_dot;
