@@ -36,8 +36,16 @@ struct flatarm_sleef_m256d_2 {
 struct flatarm_sleef_m256_2 {
   __m256 x, y;
 };
+struct flatarm_sleef_m512d_2 {
+  __m512d x, y;
+};
+struct flatarm_sleef_m512_2 {
+  __m512 x, y;
+};
 flatarm_sleef_m256d_2 Sleef_sincosd4_u10avx2(__m256d);
 flatarm_sleef_m256_2 Sleef_sincosf8_u10avx2(__m256);
+flatarm_sleef_m512d_2 Sleef_sincosd8_u10avx512f(__m512d);
+flatarm_sleef_m512_2 Sleef_sincosf16_u10avx512f(__m512);
 }
 #endif
 
@@ -160,50 +168,85 @@ inline void sincos_block(const Eigen::Array<Scalar, B, 1>& y, Eigen::Array<Scala
 }
 
 #if defined(FLATARM_BATCH_AVX2)
-namespace avx2 {
+namespace simd {
 
 typedef double v4d __attribute__((vector_size(32)));
 typedef float v8f __attribute__((vector_size(32)));
-template <class Scalar>
-using Vec = typename std::conditional<std::is_same<Scalar, double>::value, v4d, v8f>::type;
+typedef double v8d __attribute__((vector_size(64)));
+typedef float v16f __attribute__((vector_size(64)));
 
-inline bool available() noexcept { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+/// The vector sets the CPU has, best first.
+enum class Isa { none, avx2, avx512 };
+inline Isa available() noexcept {
+  if (__builtin_cpu_supports("avx512f")) return Isa::avx512;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return Isa::avx2;
+  return Isa::none;
+}
 
-__attribute__((target("avx2,fma"))) inline void sincos(v4d y, v4d& s, v4d& c) noexcept {
+#define FLATARM_AVX2 __attribute__((target("avx2,fma")))
+#define FLATARM_AVX512 __attribute__((target("avx512f")))
+
+// x was just stored by Eigen's 128-bit code: loaded in the same 128-bit pieces, the loads take
+// the stores' data directly (one wide load over several narrower stores waits for them).
+typedef double v2d __attribute__((vector_size(16)));
+typedef float v4f __attribute__((vector_size(16)));
+template <class P>
+inline P piece(const void* p) noexcept {
+  P v;
+  std::memcpy(&v, p, sizeof(P));
+  return v;
+}
+FLATARM_AVX2 inline void load(const double* p, v4d& v) noexcept {
+  v = __builtin_shufflevector(piece<v2d>(p), piece<v2d>(p + 2), 0, 1, 2, 3);
+}
+FLATARM_AVX2 inline void load(const float* p, v8f& v) noexcept {
+  v = __builtin_shufflevector(piece<v4f>(p), piece<v4f>(p + 4), 0, 1, 2, 3, 4, 5, 6, 7);
+}
+FLATARM_AVX512 inline void load(const double* p, v8d& v) noexcept {
+  const v4d lo = __builtin_shufflevector(piece<v2d>(p), piece<v2d>(p + 2), 0, 1, 2, 3);
+  const v4d hi = __builtin_shufflevector(piece<v2d>(p + 4), piece<v2d>(p + 6), 0, 1, 2, 3);
+  v = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+FLATARM_AVX512 inline void load(const float* p, v16f& v) noexcept {
+  const v8f lo = __builtin_shufflevector(piece<v4f>(p), piece<v4f>(p + 4), 0, 1, 2, 3, 4, 5, 6, 7);
+  const v8f hi = __builtin_shufflevector(piece<v4f>(p + 8), piece<v4f>(p + 12), 0, 1, 2, 3, 4, 5, 6, 7);
+  v = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+
+FLATARM_AVX2 inline void sincos(const v4d& y, v4d& s, v4d& c) noexcept {
   const flatarm_sleef_m256d_2 r = Sleef_sincosd4_u10avx2(reinterpret_cast<__m256d>(y));
   s = reinterpret_cast<v4d>(r.x);
   c = reinterpret_cast<v4d>(r.y);
 }
-__attribute__((target("avx2,fma"))) inline void sincos(v8f y, v8f& s, v8f& c) noexcept {
+FLATARM_AVX2 inline void sincos(const v8f& y, v8f& s, v8f& c) noexcept {
   const flatarm_sleef_m256_2 r = Sleef_sincosf8_u10avx2(reinterpret_cast<__m256>(y));
   s = reinterpret_cast<v8f>(r.x);
   c = reinterpret_cast<v8f>(r.y);
 }
-
-/// x was just stored by Eigen's 128-bit code: loaded in the same halves, the loads take the
-/// stores' data directly (one 256-bit load over two 128-bit stores waits for them to retire).
-__attribute__((target("avx2,fma"))) inline void load_halves(const double* p, v4d& v) noexcept {
-  v = reinterpret_cast<v4d>(
-      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2), 1));
+FLATARM_AVX512 inline void sincos(const v8d& y, v8d& s, v8d& c) noexcept {
+  const flatarm_sleef_m512d_2 r = Sleef_sincosd8_u10avx512f(reinterpret_cast<__m512d>(y));
+  s = reinterpret_cast<v8d>(r.x);
+  c = reinterpret_cast<v8d>(r.y);
 }
-__attribute__((target("avx2,fma"))) inline void load_halves(const float* p, v8f& v) noexcept {
-  v = reinterpret_cast<v8f>(
-      _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p)), _mm_loadu_ps(p + 4), 1));
+FLATARM_AVX512 inline void sincos(const v16f& y, v16f& s, v16f& c) noexcept {
+  const flatarm_sleef_m512_2 r = Sleef_sincosf16_u10avx512f(reinterpret_cast<__m512>(y));
+  s = reinterpret_cast<v16f>(r.x);
+  c = reinterpret_cast<v16f>(r.y);
 }
 
-/// One block of the batch in AVX2 + FMA: the jet from the Horner tables at x (the normalised
-/// time of that half of the move), then the inverse kernel; column c of the block at col[c].
-template <class Scalar, std::size_t M, int B>
-__attribute__((target("avx2,fma"))) void block(const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab,
-                                               const Scalar* x, const Model<Scalar>& md,
-                                               Scalar* const (&col)[kBatchColumns]) noexcept {
-  using V = Vec<Scalar>;
+/// One block of the batch on vectors V: the jet from the Horner tables at x (the normalised
+/// time of that half of the move), then the inverse kernel; column q of the block at col[q].
+/// Compiled into each target's own function below.
+template <class V, class Scalar, std::size_t M, int B>
+__attribute__((always_inline)) inline void block_on(
+    const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab, const Scalar* x, const Model<Scalar>& md,
+    Scalar* const (&col)[kBatchColumns]) noexcept {
   constexpr int L = static_cast<int>(sizeof(V) / sizeof(Scalar));
   constexpr int degree = static_cast<int>(M) - 1;
   static_assert(B % L == 0, "a block is whole vectors");
   for (int k = 0; k < B; k += L) {
     V xv;
-    load_halves(x + k, xv);
+    load(x + k, xv);
     V y[kJetOrder + 1];
     for (int r = 0; r <= kJetOrder; ++r) {
       const int top = degree - r;
@@ -215,36 +258,68 @@ __attribute__((target("avx2,fma"))) void block(const std::array<std::array<Scala
     sincos(y[0], s, c);
     MotionState<V> st;
     inverse_kernel(md, y[0], y[1], y[2], y[3], y[4], s, c, st);
-    const V out[kBatchColumns] = {y[0],          y[1],         y[2],       y[3],         y[4],
-                                  st.theta,      st.theta_dot, st.alpha,   st.alpha_dot, st.theta_ddot,
-                                  st.alpha_ddot, st.torque,    st.current, st.voltage};
-    for (int q = 0; q < kBatchColumns; ++q) std::memcpy(col[q] + k, &out[q], sizeof(V));
+    // Straight from the registers (an array of the results first is a stack round trip).
+    auto put = [&](int q, const V& v) { std::memcpy(col[q] + k, &v, sizeof(V)); };
+    put(0, y[0]);
+    put(1, y[1]);
+    put(2, y[2]);
+    put(3, y[3]);
+    put(4, y[4]);
+    put(5, st.theta);
+    put(6, st.theta_dot);
+    put(7, st.alpha);
+    put(8, st.alpha_dot);
+    put(9, st.theta_ddot);
+    put(10, st.alpha_ddot);
+    put(11, st.torque);
+    put(12, st.current);
+    put(13, st.voltage);
   }
 }
 
-}  // namespace avx2
+template <class Scalar>
+using Vec256 = typename std::conditional<std::is_same<Scalar, double>::value, v4d, v8f>::type;
+template <class Scalar>
+using Vec512 = typename std::conditional<std::is_same<Scalar, double>::value, v8d, v16f>::type;
 
-/// fc sgn(v) lane by lane on a GCC vector: the comparisons give all-ones lanes.
-template <>
-struct Coulomb<avx2::v4d> {
+template <class Scalar, std::size_t M, int B>
+FLATARM_AVX2 void block_avx2(const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab, const Scalar* x,
+                             const Model<Scalar>& md, Scalar* const (&col)[kBatchColumns]) noexcept {
+  block_on<Vec256<Scalar>, Scalar, M, B>(tab, x, md, col);
+}
+template <class Scalar, std::size_t M, int B>
+FLATARM_AVX512 void block_avx512(const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab, const Scalar* x,
+                                 const Model<Scalar>& md, Scalar* const (&col)[kBatchColumns]) noexcept {
+  block_on<Vec512<Scalar>, Scalar, M, B>(tab, x, md, col);
+}
+
+#undef FLATARM_AVX2
+#undef FLATARM_AVX512
+
+}  // namespace simd
+
+/// fc sgn(v) lane by lane on a GCC vector: a comparison gives all-ones lanes where it holds.
+template <class V, class M>
+struct CoulombVec {
   template <class Scalar>
-  static void term(const avx2::v4d& v, Scalar fc, avx2::v4d& out) noexcept {
-    typedef long long m4 __attribute__((vector_size(32)));
-    const m4 pos = v > 0.0, neg = v < 0.0;
-    const avx2::v4d f = avx2::v4d{} + fc;
-    out = reinterpret_cast<avx2::v4d>((reinterpret_cast<m4>(f) & pos) | (reinterpret_cast<m4>(-f) & neg));
+  static void term(const V& v, Scalar fc, V& out) noexcept {
+    const M pos = v > Scalar(0), neg = v < Scalar(0);
+    const V f = V{} + fc;
+    out = reinterpret_cast<V>((reinterpret_cast<M>(f) & pos) | (reinterpret_cast<M>(-f) & neg));
   }
 };
+typedef long long m4ll __attribute__((vector_size(32)));
+typedef int m8i __attribute__((vector_size(32)));
+typedef long long m8ll __attribute__((vector_size(64)));
+typedef int m16i __attribute__((vector_size(64)));
 template <>
-struct Coulomb<avx2::v8f> {
-  template <class Scalar>
-  static void term(const avx2::v8f& v, Scalar fc, avx2::v8f& out) noexcept {
-    typedef int m8 __attribute__((vector_size(32)));
-    const m8 pos = v > 0.0f, neg = v < 0.0f;
-    const avx2::v8f f = avx2::v8f{} + fc;
-    out = reinterpret_cast<avx2::v8f>((reinterpret_cast<m8>(f) & pos) | (reinterpret_cast<m8>(-f) & neg));
-  }
-};
+struct Coulomb<simd::v4d> : CoulombVec<simd::v4d, m4ll> {};
+template <>
+struct Coulomb<simd::v8f> : CoulombVec<simd::v8f, m8i> {};
+template <>
+struct Coulomb<simd::v8d> : CoulombVec<simd::v8d, m8ll> {};
+template <>
+struct Coulomb<simd::v16f> : CoulombVec<simd::v16f, m16i> {};
 #endif
 
 /// Keeps a parameter out of template deduction (std::type_identity is C++20).
@@ -288,7 +363,7 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
   };
 
 #if defined(FLATARM_BATCH_AVX2)
-  const bool avx2 = detail::avx2::available();
+  const detail::simd::Isa isa = detail::simd::available();
 #endif
   Eigen::Index i0 = 0;
   for (; i0 + B <= n; i0 += B) {
@@ -311,11 +386,14 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
     // The whole block in AVX2 + FMA when the CPU has it (see FLATARM_BATCH_AVX2); false if not.
     auto avx2_block = [&](const auto& tab, const Block& x) {
 #if defined(FLATARM_BATCH_AVX2)
-      if (avx2) {
+      if (isa != detail::simd::Isa::none) {
         Scalar* const cols[kBatchColumns] = {
             &out(i0, 0), &out(i0, 1), &out(i0, 2), &out(i0, 3),  &out(i0, 4),  &out(i0, 5),  &out(i0, 6),
             &out(i0, 7), &out(i0, 8), &out(i0, 9), &out(i0, 10), &out(i0, 11), &out(i0, 12), &out(i0, 13)};
-        detail::avx2::block<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols);
+        if (isa == detail::simd::Isa::avx512)
+          detail::simd::block_avx512<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols);
+        else
+          detail::simd::block_avx2<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols);
         return true;
       }
 #else
