@@ -1,9 +1,9 @@
 #pragma once
 /// @file floor_kernel.hpp
 /// The arithmetic a sample cannot avoid: a 9th-degree polynomial and its first four
-/// derivatives by Horner (one independent chain each, as in the core), plus one sin and one
-/// cos of the value. Timed in the same way as the sample, it is the floor the sample is
-/// compared with.
+/// derivatives by Horner (one independent chain each: the fewest operations; the core's
+/// sample uses Estrin, more operations but a shorter chain), plus one sin and one cos of the
+/// value. Timed in the same way as the sample, it is the floor the sample is compared with.
 
 #include <array>
 #include <cmath>

@@ -76,6 +76,19 @@ fb::Distribution sample_latency(const Generator<S>& gen, const std::vector<S>& g
   });
 }
 
+/// The same with a fresh, value-initialised (zeroed) Sample in every call, as a control cycle
+/// with a local `Sample s{}` has: the cost of zeroing what sample() then overwrites.
+template <class S>
+fb::Distribution sample_zeroed_latency(const Generator<S>& gen, const std::vector<S>& grid, const Sizes& z,
+                                       const fb::TimeBase& tb) {
+  return fb::latency_ns(grid, z.passes, tb, [&](S t) {
+    flatarm::Sample<S> s{};
+    fb::keep(s);  // the zeroing happens: it cannot be merged with sample()'s stores
+    gen.sample(t, s);
+    fb::keep(s);
+  });
+}
+
 template <class S>
 fb::Distribution floor_latency(const Generator<S>& gen, const std::vector<S>& grid, const Sizes& z,
                                const fb::TimeBase& tb) {
@@ -218,6 +231,8 @@ int main(int argc, char** argv) {
 
   const fb::Distribution sd = sample_latency(gd, grid_d, z, tb);
   const fb::Distribution sf = sample_latency(gf, grid_f, z, tb);
+  const fb::Distribution szd = sample_zeroed_latency(gd, grid_d, z, tb);
+  const fb::Distribution szf = sample_zeroed_latency(gf, grid_f, z, tb);
   const fb::Distribution fd = floor_latency(gd, grid_d, z, tb);
   const fb::Distribution ff = floor_latency(gf, grid_f, z, tb);
   const PlanResult pl = plan_latency(z, tb);
@@ -233,6 +248,8 @@ int main(int argc, char** argv) {
   std::printf("\n  latency [ns]                      min   median      p99    p99.9        max\n");
   print_row("sample, double", sd);
   print_row("sample, float", sf);
+  print_row("  zeroed Sample{} each call, d", szd);
+  print_row("  zeroed Sample{} each call, f", szf);
   print_row("floor (Horner jet+sin+cos), d", fd);
   print_row("floor, float", ff);
   print_row("plan, arbitrary BCs, double", pl.plan);
@@ -262,6 +279,8 @@ int main(int argc, char** argv) {
     r.number("sample_float_p99_ns", sf.p99);
     r.number("sample_float_p999_ns", sf.p999);
     r.number("sample_float_max_ns", sf.max);
+    r.number("sample_double_zeroed_median_ns", szd.median);
+    r.number("sample_float_zeroed_median_ns", szf.median);
     r.number("floor_median_ns", fd.median);
     r.number("floor_p999_ns", fd.p999);
     r.number("floor_float_median_ns", ff.median);

@@ -21,7 +21,7 @@ namespace flatarm {
 
 /// One sample of a feed-forward: time, flat-output jet, states and inputs, phase.
 /// No default member initialisers: sample() writes every member, and zeroing them first in
-/// every control cycle is measurable (docs/performance.md); `Sample s{}` zeros them.
+/// every control cycle costs (flatarm_bench, the firmware check); `Sample s{}` zeros them.
 template <class Scalar, class Flat, class State>
 struct BasicSample {
   Scalar t;

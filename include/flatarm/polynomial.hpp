@@ -11,6 +11,17 @@
 #include "flatarm/status.hpp"
 #include "flatarm/trajectory.hpp"
 
+// Vector units (x86 SSE2 and up, Arm NEON): build() runs both Hermite solves side by side and
+// scales the tables row by row, loops the compiler vectorises. Without them (Cortex-M4F) the
+// plain loops, which are smaller; both give the same bits.
+#if !defined(FLATARM_PLAN_SIMD)
+#if defined(__SSE2__) || defined(__ARM_NEON) || defined(_M_X64)
+#define FLATARM_PLAN_SIMD 1
+#else
+#define FLATARM_PLAN_SIMD 0
+#endif
+#endif
+
 // Keeps the table scaling out of build(): inlined there, GCC no longer vectorises its rows.
 #if defined(__GNUC__)
 #define FLATARM_NOINLINE __attribute__((noinline))
@@ -331,7 +342,12 @@ class BoundaryPolynomial {
         lo_rev[r] = (r % 2 == 0) ? hi[r] : -hi[r];
         hi_rev[r] = (r % 2 == 0) ? lo[r] : -lo[r];
       }
+#if FLATARM_PLAN_SIMD
       detail::hermite_coefficients_both<Scalar, N>(lo, hi, lo_rev, hi_rev, c, e);
+#else
+      c = detail::hermite_coefficients<Scalar, N>(lo, hi);
+      e = detail::hermite_coefficients<Scalar, N>(lo_rev, hi_rev);
+#endif
     }
 
     if (detail::products_stay_finite<Scalar, N>(c, e, inv_T)) {
@@ -411,7 +427,21 @@ class BoundaryPolynomial {
   /// vectorises (the plain double loop ran scalar and was two thirds of the build).
   FLATARM_NOINLINE static void scale(const Coefficients& c, const Coefficients& e, Scalar inv_T, Tables& fwd,
                                      Tables& bwd) noexcept {
+#if FLATARM_PLAN_SIMD
     scale_rows<0>(c.data(), e.data(), Scalar(1), inv_T, fwd, bwd);
+#else
+    Scalar inv_Tr = Scalar(1);
+    for (int r = 0; r <= kJetOrder; ++r) {
+      const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
+      for (int k = 0; k <= kDegree; ++k) {
+        const bool in = k + r <= kDegree;
+        const Scalar f = detail::kPlanConstants<Scalar, N>.derivative[r][k] * inv_Tr;
+        fwd[r][k] = in ? c[k + r] * f : Scalar(0);
+        bwd[r][k] = in ? sign * e[k + r] * f : Scalar(0);
+      }
+      inv_Tr *= inv_T;
+    }
+#endif
   }
 
   template <int r>
