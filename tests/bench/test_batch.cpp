@@ -39,8 +39,9 @@ std::array<S, kBatchColumns> row_of(const Sample<S>& s) {
 }
 
 /// Relative tolerance against each column's own scale (its largest magnitude over the
-/// trajectory, at least 1): the batch uses Horner where the sample uses Estrin, and Eigen's
-/// float sin/cos, so the rows agree to a few ulp of the column's size.
+/// trajectory, at least 1): the batch uses Horner (with fused multiply-adds in its AVX paths)
+/// where the sample uses Estrin, and vectorised sin/cos, so the rows agree to a few ulp of the
+/// column's size.
 template <class S>
 constexpr S kTol = std::is_same<S, double>::value ? S(1e-12) : S(2e-5);
 
@@ -150,6 +151,102 @@ TYPED_TEST(BatchTest, WritesOnlyTheRowsBothSidesHave) {
   EXPECT_NEAR_REL(whole(39, static_cast<int>(BatchColumn::voltage)), s.x.voltage,
                   S(100) * test::Tol<S>::ulp4);
 }
+
+/// ulp of the Scalar nearest to v (v in double or long double).
+template <class S, class R>
+R ulp_at(R v) {
+  const S a = std::fabs(S(v));
+  return R(std::nextafter(a, std::numeric_limits<S>::infinity())) - R(a);
+}
+
+// The batch's sin/cos against a higher-precision reference (long double for double, double
+// for float): SLEEF's u10 versions are within 1 ulp; without SLEEF double calls the C
+// library and float uses Eigen's, stated here to 4 ulp.
+TYPED_TEST(BatchTest, BlockSinCosIsWithinItsStatedUlp) {
+  using S = TypeParam;
+  using R = typename std::conditional<std::is_same<S, double>::value, long double, double>::type;
+  constexpr int B = detail::kBatchBlock<S>;
+  using Block = Eigen::Array<S, B, 1>;
+#if defined(FLATARM_USE_SLEEF)
+  const R tol_ulp = 1;
+#else
+  const R tol_ulp = 4;
+#endif
+  auto g = test::rng(21);
+  R worst = 0;
+  for (int blk = 0; blk < 2000; ++blk) {
+    Block y, s, c;
+    for (int k = 0; k < B; ++k) y[k] = test::uniform<S>(g, -4, 4) * (blk % 3 == 0 ? S(0.01) : S(1));
+    if (blk == 0)
+      y[0] = S(0), y[1] = S(-0.0), y[2] = std::numeric_limits<S>::min(), y[3] = S(1.5707963267948966);
+    detail::sincos_block<S, B>(y, s, c);
+    for (int k = 0; k < B; ++k) {
+      const R rs = std::sin(R(y[k])), rc = std::cos(R(y[k]));
+      const R es = std::fabs(R(s[k]) - rs) / ulp_at<S>(rs), ec = std::fabs(R(c[k]) - rc) / ulp_at<S>(rc);
+      EXPECT_LE(es, tol_ulp) << "sin(" << y[k] << ")";
+      EXPECT_LE(ec, tol_ulp) << "cos(" << y[k] << ")";
+      worst = std::max(worst, std::max(es, ec));
+    }
+  }
+  EXPECT_GT(worst, R(0));  // the reference is more precise: some rounding shows
+}
+
+#if defined(FLATARM_BATCH_AVX2)
+/// Every vector path the build has, called directly on blocks from both halves of a move,
+/// row for row against Generator::sample (the dispatcher picks only the CPU's best).
+template <class S, class Kernel>
+void expect_simd_blocks_match(Kernel kernel) {
+  constexpr int B = detail::kBatchBlock<S>;
+  using Poly = BoundaryPolynomial<S, 4>;
+  auto g = test::rng(33);
+  for (int trial = 0; trial < 10; ++trial) {
+    BoundaryJet<S, 4> from{}, to{};
+    for (int r = 0; r <= 4; ++r) {
+      from[r] = test::uniform<S>(g, -1, 1);
+      to[r] = test::uniform<S>(g, -1, 1);
+    }
+    if (trial == 0) from = at_rest<S>(S(0)), to = at_rest<S>(S(0.06));
+    Generator<S> gen;
+    const S T = test::uniform<S>(g, 0.3, 3);
+    ASSERT_TRUE(gen.plan(Parameters<S>::table1(), from, to, S(0), T).ok());
+    for (int half = 0; half < 2; ++half) {
+      Times<S> t(B);
+      Eigen::Array<S, B, 1> x;
+      for (int k = 0; k < B; ++k) {
+        x[k] = test::uniform<S>(g, 0, 0.5);
+        t[k] = half == 0 ? x[k] * T : T - x[k] * T;
+        x[k] = half == 0 ? (t[k] - S(0)) * (S(1) / T) : (T - t[k]) * (S(1) / T);
+      }
+      BatchTable<S> out(B, kBatchColumns);
+      S* const cols[kBatchColumns] = {&out(0, 0),  &out(0, 1),  &out(0, 2),  &out(0, 3), &out(0, 4),
+                                      &out(0, 5),  &out(0, 6),  &out(0, 7),  &out(0, 8), &out(0, 9),
+                                      &out(0, 10), &out(0, 11), &out(0, 12), &out(0, 13)};
+      const Poly& p = gen.polynomial();
+      kernel(half == 0 ? detail::BatchAccess::forward(p) : detail::BatchAccess::backward(p), x.data(),
+             gen.model(), cols);
+      EXPECT_LE(expect_rows_match(gen, t, out), 1);
+    }
+  }
+}
+
+TYPED_TEST(BatchTest, Avx2BlocksEqualPerSample) {
+  using S = TypeParam;
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) GTEST_SKIP() << "no AVX2 + FMA";
+  expect_simd_blocks_match<S>(
+      [](const auto& tab, const S* x, const Model<S>& md, S* const(&cols)[kBatchColumns]) {
+        detail::simd::block_avx2<S, 10, detail::kBatchBlock<S>>(tab, x, md, cols);
+      });
+}
+
+TYPED_TEST(BatchTest, Avx512BlocksEqualPerSample) {
+  using S = TypeParam;
+  if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "no AVX-512F";
+  expect_simd_blocks_match<S>(
+      [](const auto& tab, const S* x, const Model<S>& md, S* const(&cols)[kBatchColumns]) {
+        detail::simd::block_avx512<S, 10, detail::kBatchBlock<S>>(tab, x, md, cols);
+      });
+}
+#endif
 
 TYPED_TEST(BatchTest, AllocatesNothing) {
   using S = TypeParam;
