@@ -11,11 +11,11 @@
 #include "flatarm/status.hpp"
 #include "flatarm/trajectory.hpp"
 
-// Vector units (x86 SSE2 and up, Arm NEON): build() runs both Hermite solves side by side and
-// scales the tables row by row, loops the compiler vectorises. Without them (Cortex-M4F) the
-// plain loops, which are smaller; both give the same bits.
+// Vector units (x86 SSE2 and up, Arm NEON) and GCC/Clang vector extensions: build() runs both
+// Hermite solves side by side and scales the tables row by row, loops the compiler vectorises. Without them
+// (Cortex-M4F) the plain loops, which are smaller; both give the same bits.
 #if !defined(FLATARM_PLAN_SIMD)
-#if defined(__SSE2__) || defined(__ARM_NEON) || defined(_M_X64)
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
 #define FLATARM_PLAN_SIMD 1
 #else
 #define FLATARM_PLAN_SIMD 0
@@ -134,10 +134,6 @@ struct PlanConstants {
   Scalar falling_low[N + 1][N + 1];               ///< [r][k] = k!/(k-r)! for k <= N
   Scalar hermite_inverse[N + 1][N + 1];           ///< kHermiteInverse<N> in Scalar
   Scalar derivative[kJetOrder + 1][kDegree + 1];  ///< [r][k] = (k+r)!/k!: factor of c_{k+r} in y^(r)
-  // falling_low and hermite_inverse with every entry twice: the two solves of a build run side
-  // by side, and a pair multiplies both lanes with one load.
-  Scalar falling_low_2[N + 1][N + 1][2];
-  Scalar hermite_inverse_2[N + 1][N + 1][2];
 
   static constexpr PlanConstants make() noexcept {
     PlanConstants pc{};
@@ -145,11 +141,6 @@ struct PlanConstants {
       pc.inv_factorial[r] = Scalar(1.0 / factorial(r));
       for (int k = 0; k <= N; ++k) pc.falling_low[r][k] = Scalar(falling(k, r));
       for (int j = 0; j <= N; ++j) pc.hermite_inverse[r][j] = Scalar(kHermiteInverse<N>.a[r][j]);
-      for (int j = 0; j <= N; ++j)
-        for (int l = 0; l < 2; ++l) {
-          pc.falling_low_2[r][j][l] = pc.falling_low[r][j];
-          pc.hermite_inverse_2[r][j][l] = pc.hermite_inverse[r][j];
-        }
     }
     for (int r = 0; r <= kJetOrder; ++r)
       for (int k = 0; k <= kDegree; ++k)
@@ -186,40 +177,32 @@ constexpr std::array<Scalar, 2 * N + 2> hermite_coefficients(const std::array<Sc
 
 /// hermite_coefficients(lo, hi) into c and hermite_coefficients(lo_rev, hi_rev) into e at once:
 /// the same operations in the same order for each coefficient (so the same bits), the two
-/// solves side by side in the last index, so that each step is one two-lane operation.
+/// solves in the two lanes of a vector, so that each step is one two-lane operation.
 template <class Scalar, int N>
-constexpr void hermite_coefficients_both(const std::array<Scalar, N + 1>& lo,
-                                         const std::array<Scalar, N + 1>& hi,
-                                         const std::array<Scalar, N + 1>& lo_rev,
-                                         const std::array<Scalar, N + 1>& hi_rev,
-                                         std::array<Scalar, 2 * N + 2>& c,
-                                         std::array<Scalar, 2 * N + 2>& e) noexcept {
+inline void hermite_coefficients_both(const std::array<Scalar, N + 1>& lo,
+                                      const std::array<Scalar, N + 1>& hi,
+                                      const std::array<Scalar, N + 1>& lo_rev,
+                                      const std::array<Scalar, N + 1>& hi_rev,
+                                      std::array<Scalar, 2 * N + 2>& c,
+                                      std::array<Scalar, 2 * N + 2>& e) noexcept {
+  // Lane 0 solves for c, lane 1 for e (a GCC/Clang vector: one SSE register for double).
+  typedef Scalar Pair __attribute__((vector_size(2 * sizeof(Scalar))));
   constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
-  Scalar low[N + 1][2]{};
+  Pair low[N + 1];
+  for (int r = 0; r <= N; ++r) low[r] = Pair{lo[r], lo_rev[r]} * pc.inv_factorial[r];
+  Pair rhs[N + 1];
   for (int r = 0; r <= N; ++r) {
-    low[r][0] = lo[r] * pc.inv_factorial[r];
-    low[r][1] = lo_rev[r] * pc.inv_factorial[r];
-  }
-  Scalar rhs[N + 1][2]{};
-  for (int r = 0; r <= N; ++r) {
-    Scalar known[2] = {Scalar(0), Scalar(0)};
-    for (int k = r; k <= N; ++k) {
-      known[0] += pc.falling_low_2[r][k][0] * low[k][0];
-      known[1] += pc.falling_low_2[r][k][1] * low[k][1];
-    }
-    rhs[r][0] = hi[r] - known[0];
-    rhs[r][1] = hi_rev[r] - known[1];
+    Pair known = Pair{Scalar(0), Scalar(0)};
+    for (int k = r; k <= N; ++k) known += pc.falling_low[r][k] * low[k];
+    rhs[r] = Pair{hi[r], hi_rev[r]} - known;
   }
   for (int r = 0; r <= N; ++r) {
     c[r] = low[r][0];
     e[r] = low[r][1];
   }
   for (int j = 0; j <= N; ++j) {
-    Scalar up[2] = {Scalar(0), Scalar(0)};
-    for (int r = 0; r <= N; ++r) {
-      up[0] += pc.hermite_inverse_2[j][r][0] * rhs[r][0];
-      up[1] += pc.hermite_inverse_2[j][r][1] * rhs[r][1];
-    }
+    Pair up = Pair{Scalar(0), Scalar(0)};
+    for (int r = 0; r <= N; ++r) up += pc.hermite_inverse[j][r] * rhs[r];
     c[N + 1 + j] = up[0];
     e[N + 1 + j] = up[1];
   }
