@@ -5,7 +5,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "flatarm/jet.hpp"
 #include "flatarm/status.hpp"
@@ -236,11 +239,19 @@ constexpr bool products_stay_finite(const std::array<Scalar, 2 * N + 2>& c,
 
 /// Every derivative zero at both ends and the positions apart: the rest-to-rest move.
 template <class Scalar, int N>
-constexpr bool is_rest_to_rest(const std::array<Scalar, N + 1>& from,
-                               const std::array<Scalar, N + 1>& to) noexcept {
-  bool rest = from[0] != to[0];
-  for (int r = 1; r <= N; ++r) rest = rest && from[r] == Scalar(0) && to[r] == Scalar(0);
-  return rest;
+inline bool is_rest_to_rest(const std::array<Scalar, N + 1>& from,
+                            const std::array<Scalar, N + 1>& to) noexcept {
+  // +-0 is all bits zero but the sign: or the bits of all the derivatives, drop the sign.
+  using Bits = typename std::conditional<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>::type;
+  static_assert(sizeof(Bits) == sizeof(Scalar), "float or double");
+  Bits any = 0;
+  for (int r = 1; r <= N; ++r) {
+    Bits a, b;
+    std::memcpy(&a, &from[r], sizeof a);
+    std::memcpy(&b, &to[r], sizeof b);
+    any |= a | b;
+  }
+  return static_cast<Bits>(any << 1) == 0 && from[0] != to[0];
 }
 
 /// hermite_coefficients for both expansions of a rest-to-rest move. The right-hand side is
@@ -299,11 +310,15 @@ class BoundaryPolynomial {
   Result build(const Boundary& from, const Boundary& to, Scalar t1, Scalar t2) noexcept {
     if (!std::isfinite(t1) || !std::isfinite(t2)) return Result::NonFiniteTime;
     if (!(t2 > t1)) return Result::EmptyInterval;
-    for (int r = 0; r <= N; ++r)
-      if (!std::isfinite(from[r]) || !std::isfinite(to[r])) return Result::NonFiniteBoundary;
     const Scalar T = t2 - t1;
     const Scalar inv_T = Scalar(1) / T;
-    if (!std::isfinite(T) || !std::isfinite(inv_T) || !(T > Scalar(0))) return Result::EmptyInterval;
+    if (!std::isfinite(T) || !std::isfinite(inv_T) || !(T > Scalar(0))) {
+      for (int r = 0; r <= N; ++r)
+        if (!std::isfinite(from[r]) || !std::isfinite(to[r])) return Result::NonFiniteBoundary;
+      return Result::EmptyInterval;
+    }
+    // A non-finite boundary value is not checked here: it makes a coefficient non-finite, and
+    // the check of the tables below then reports NonFiniteBoundary (one check instead of two).
 
     // Derivatives with respect to delta: d^r y / d delta^r = T^r y^(r).
     Boundary lo{}, hi{};
