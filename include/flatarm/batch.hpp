@@ -235,12 +235,12 @@ FLATARM_AVX512 inline void sincos(const v16f& y, v16f& s, v16f& c) noexcept {
 }
 
 /// One block of the batch on vectors V: the jet from the Horner tables at x (the normalised
-/// time of that half of the move), then the inverse kernel; column q of the block at col[q].
+/// time of that half of the move), then the inverse kernel; column q of the block at col[q] + i0.
 /// Compiled into each target's own function below.
 template <class V, class Scalar, std::size_t M, int B>
 __attribute__((always_inline)) inline void block_on(
     const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab, const Scalar* x, const Model<Scalar>& md,
-    Scalar* const (&col)[kBatchColumns]) noexcept {
+    Scalar* const (&col)[kBatchColumns], std::ptrdiff_t i0) noexcept {
   constexpr int L = static_cast<int>(sizeof(V) / sizeof(Scalar));
   constexpr int degree = static_cast<int>(M) - 1;
   static_assert(B % L == 0, "a block is whole vectors");
@@ -259,7 +259,7 @@ __attribute__((always_inline)) inline void block_on(
     MotionState<V> st;
     inverse_kernel(md, y[0], y[1], y[2], y[3], y[4], s, c, st);
     // Straight from the registers (an array of the results first is a stack round trip).
-    auto put = [&](int q, const V& v) { std::memcpy(col[q] + k, &v, sizeof(V)); };
+    auto put = [&](int q, const V& v) { std::memcpy(col[q] + i0 + k, &v, sizeof(V)); };
     put(0, y[0]);
     put(1, y[1]);
     put(2, y[2]);
@@ -284,13 +284,15 @@ using Vec512 = typename std::conditional<std::is_same<Scalar, double>::value, v8
 
 template <class Scalar, std::size_t M, int B>
 FLATARM_AVX2 void block_avx2(const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab, const Scalar* x,
-                             const Model<Scalar>& md, Scalar* const (&col)[kBatchColumns]) noexcept {
-  block_on<Vec256<Scalar>, Scalar, M, B>(tab, x, md, col);
+                             const Model<Scalar>& md, Scalar* const (&col)[kBatchColumns],
+                             std::ptrdiff_t i0) noexcept {
+  block_on<Vec256<Scalar>, Scalar, M, B>(tab, x, md, col, i0);
 }
 template <class Scalar, std::size_t M, int B>
 FLATARM_AVX512 void block_avx512(const std::array<std::array<Scalar, M>, kJetOrder + 1>& tab, const Scalar* x,
-                                 const Model<Scalar>& md, Scalar* const (&col)[kBatchColumns]) noexcept {
-  block_on<Vec512<Scalar>, Scalar, M, B>(tab, x, md, col);
+                                 const Model<Scalar>& md, Scalar* const (&col)[kBatchColumns],
+                                 std::ptrdiff_t i0) noexcept {
+  block_on<Vec512<Scalar>, Scalar, M, B>(tab, x, md, col, i0);
 }
 
 #undef FLATARM_AVX2
@@ -364,6 +366,9 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
 
 #if defined(FLATARM_BATCH_AVX2)
   const detail::simd::Isa isa = detail::simd::available();
+  Scalar* const cols[kBatchColumns] = {&out(0, 0),  &out(0, 1),  &out(0, 2),  &out(0, 3), &out(0, 4),
+                                       &out(0, 5),  &out(0, 6),  &out(0, 7),  &out(0, 8), &out(0, 9),
+                                       &out(0, 10), &out(0, 11), &out(0, 12), &out(0, 13)};
 #endif
   Eigen::Index i0 = 0;
   for (; i0 + B <= n; i0 += B) {
@@ -387,13 +392,10 @@ Eigen::Index evaluate_batch(const Generator<Scalar, N>& gen, const Eigen::ArrayB
     auto avx2_block = [&](const auto& tab, const Block& x) {
 #if defined(FLATARM_BATCH_AVX2)
       if (isa != detail::simd::Isa::none) {
-        Scalar* const cols[kBatchColumns] = {
-            &out(i0, 0), &out(i0, 1), &out(i0, 2), &out(i0, 3),  &out(i0, 4),  &out(i0, 5),  &out(i0, 6),
-            &out(i0, 7), &out(i0, 8), &out(i0, 9), &out(i0, 10), &out(i0, 11), &out(i0, 12), &out(i0, 13)};
         if (isa == detail::simd::Isa::avx512)
-          detail::simd::block_avx512<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols);
+          detail::simd::block_avx512<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols, i0);
         else
-          detail::simd::block_avx2<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols);
+          detail::simd::block_avx2<Scalar, Poly::kDegree + 1, B>(tab, x.data(), md, cols, i0);
         return true;
       }
 #else

@@ -234,7 +234,7 @@ TYPED_TEST(BatchTest, Avx2BlocksEqualPerSample) {
   if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) GTEST_SKIP() << "no AVX2 + FMA";
   expect_simd_blocks_match<S>(
       [](const auto& tab, const S* x, const Model<S>& md, S* const(&cols)[kBatchColumns]) {
-        detail::simd::block_avx2<S, 10, detail::kBatchBlock<S>>(tab, x, md, cols);
+        detail::simd::block_avx2<S, 10, detail::kBatchBlock<S>>(tab, x, md, cols, 0);
       });
 }
 
@@ -243,7 +243,7 @@ TYPED_TEST(BatchTest, Avx512BlocksEqualPerSample) {
   if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "no AVX-512F";
   expect_simd_blocks_match<S>(
       [](const auto& tab, const S* x, const Model<S>& md, S* const(&cols)[kBatchColumns]) {
-        detail::simd::block_avx512<S, 10, detail::kBatchBlock<S>>(tab, x, md, cols);
+        detail::simd::block_avx512<S, 10, detail::kBatchBlock<S>>(tab, x, md, cols, 0);
       });
 }
 #endif
