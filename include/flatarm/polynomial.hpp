@@ -222,19 +222,37 @@ constexpr Scalar pow2(int n) noexcept {
 /// the sum of two of them, can overflow: sum |c_k|, sum |e_k| and every factor at most
 /// 2^(emax/2 - 8). Then planning needs no check of its tables (and no copy of them).
 template <class Scalar, int N>
-constexpr bool products_stay_finite(const std::array<Scalar, 2 * N + 2>& c,
-                                    const std::array<Scalar, 2 * N + 2>& e, Scalar inv_T) noexcept {
+inline bool products_stay_finite(const std::array<Scalar, 2 * N + 2>& c,
+                                 const std::array<Scalar, 2 * N + 2>& e, Scalar inv_T) noexcept {
   constexpr Scalar bound = pow2<Scalar>(std::numeric_limits<Scalar>::max_exponent / 2 - 8);
   // The largest factor is (2N+1)!/(2N+1-4)! max(1, T^-4) < 2^12 max(1, T^-4) for N <= 8.
   const Scalar t = inv_T > Scalar(1) ? inv_T : Scalar(1);
   bool ok = t * t * t * t <= bound / Scalar(4096);
   // The sum bounds every term, and is NaN or inf when one of them is.
+#if FLATARM_PLAN_SIMD
+  // Two coefficients per vector (2N + 2 is even); |v| by clearing the sign bits.
+  typedef Scalar Pair __attribute__((vector_size(2 * sizeof(Scalar))));
+  using Bits = typename std::conditional<sizeof(Scalar) == 8, std::int64_t, std::int32_t>::type;
+  typedef Bits PairBits __attribute__((vector_size(2 * sizeof(Scalar))));
+  const PairBits magnitude = PairBits{} + std::numeric_limits<Bits>::max();
+  Pair acc = Pair{};
+  for (int k = 0; k < 2 * N + 2; k += 2) {
+    Pair pc, pe;
+    std::memcpy(&pc, &c[k], sizeof pc);
+    std::memcpy(&pe, &e[k], sizeof pe);
+    acc += reinterpret_cast<Pair>(reinterpret_cast<PairBits>(pc) & magnitude) +
+           reinterpret_cast<Pair>(reinterpret_cast<PairBits>(pe) & magnitude);
+  }
+  const Scalar sum = acc[0] + acc[1];
+  return ok && sum <= bound;
+#else
   Scalar sc = Scalar(0), se = Scalar(0);
   for (int k = 0; k < 2 * N + 2; ++k) {
     sc += std::fabs(c[k]);
     se += std::fabs(e[k]);
   }
   return ok && sc <= bound && se <= bound;
+#endif
 }
 
 /// Every derivative zero at both ends and the positions apart: the rest-to-rest move.
