@@ -40,6 +40,8 @@ target_include_directories(flatarm INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_S
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(flatarm INTERFACE Eigen3::Eigen)
 target_compile_features(flatarm INTERFACE cxx_std_17)
+# flatarm::batch: the core plus SLEEF's vectorised sin/cos for batch.hpp when SLEEF is there.
+include(cmake/flatarm_batch.cmake)
 
 # Warnings for the project's own targets (not exported: link it as
 # $<BUILD_INTERFACE:flatarm_warnings> from an installed library). Eigen comes in as a system

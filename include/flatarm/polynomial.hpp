@@ -5,10 +5,32 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
 
 #include "flatarm/jet.hpp"
 #include "flatarm/status.hpp"
 #include "flatarm/trajectory.hpp"
+
+// Vector units (x86 SSE2 and up, Arm NEON) and GCC/Clang vector extensions: build() runs both
+// Hermite solves side by side and scales the tables row by row, loops the compiler vectorises. Without them
+// (Cortex-M4F) the plain loops, which are smaller; both give the same bits.
+#if !defined(FLATARM_PLAN_SIMD)
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+#define FLATARM_PLAN_SIMD 1
+#else
+#define FLATARM_PLAN_SIMD 0
+#endif
+#endif
+
+// Keeps the table scaling out of build(): inlined there, GCC no longer vectorises its rows.
+#if defined(__GNUC__)
+#define FLATARM_NOINLINE __attribute__((noinline))
+#else
+#define FLATARM_NOINLINE
+#endif
 
 namespace flatarm {
 
@@ -156,6 +178,121 @@ constexpr std::array<Scalar, 2 * N + 2> hermite_coefficients(const std::array<Sc
   return c;
 }
 
+/// hermite_coefficients(lo, hi) into c and hermite_coefficients(lo_rev, hi_rev) into e at once:
+/// the same operations in the same order for each coefficient (so the same bits), the two
+/// solves in the two lanes of a vector, so that each step is one two-lane operation.
+template <class Scalar, int N>
+inline void hermite_coefficients_both(const std::array<Scalar, N + 1>& lo,
+                                      const std::array<Scalar, N + 1>& hi,
+                                      const std::array<Scalar, N + 1>& lo_rev,
+                                      const std::array<Scalar, N + 1>& hi_rev,
+                                      std::array<Scalar, 2 * N + 2>& c,
+                                      std::array<Scalar, 2 * N + 2>& e) noexcept {
+  // Lane 0 solves for c, lane 1 for e (a GCC/Clang vector: one SSE register for double).
+  typedef Scalar Pair __attribute__((vector_size(2 * sizeof(Scalar))));
+  constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
+  Pair low[N + 1];
+  for (int r = 0; r <= N; ++r) low[r] = Pair{lo[r], lo_rev[r]} * pc.inv_factorial[r];
+  Pair rhs[N + 1];
+  for (int r = 0; r <= N; ++r) {
+    Pair known = Pair{Scalar(0), Scalar(0)};
+    for (int k = r; k <= N; ++k) known += pc.falling_low[r][k] * low[k];
+    rhs[r] = Pair{hi[r], hi_rev[r]} - known;
+  }
+  for (int r = 0; r <= N; ++r) {
+    c[r] = low[r][0];
+    e[r] = low[r][1];
+  }
+  for (int j = 0; j <= N; ++j) {
+    Pair up = Pair{Scalar(0), Scalar(0)};
+    for (int r = 0; r <= N; ++r) up += pc.hermite_inverse[j][r] * rhs[r];
+    c[N + 1 + j] = up[0];
+    e[N + 1 + j] = up[1];
+  }
+}
+
+template <class Scalar>
+constexpr Scalar pow2(int n) noexcept {
+  Scalar p = Scalar(1);
+  for (int i = 0; i < n; ++i) p *= Scalar(2);
+  return p;
+}
+
+/// True when no entry of the derivative tables, c_{k+r} (k+r)!/k! T^-r and the same of e, nor
+/// the sum of two of them, can overflow: sum |c_k|, sum |e_k| and every factor at most
+/// 2^(emax/2 - 8). Then planning needs no check of its tables (and no copy of them).
+template <class Scalar, int N>
+inline bool products_stay_finite(const std::array<Scalar, 2 * N + 2>& c,
+                                 const std::array<Scalar, 2 * N + 2>& e, Scalar inv_T) noexcept {
+  constexpr Scalar bound = pow2<Scalar>(std::numeric_limits<Scalar>::max_exponent / 2 - 8);
+  // The largest factor is (2N+1)!/(2N+1-4)! max(1, T^-4) < 2^12 max(1, T^-4) for N <= 8.
+  const Scalar t = inv_T > Scalar(1) ? inv_T : Scalar(1);
+  bool ok = t * t * t * t <= bound / Scalar(4096);
+  // The sum bounds every term, and is NaN or inf when one of them is.
+#if FLATARM_PLAN_SIMD
+  // Two coefficients per vector (2N + 2 is even); |v| by clearing the sign bits.
+  typedef Scalar Pair __attribute__((vector_size(2 * sizeof(Scalar))));
+  using Bits = typename std::conditional<sizeof(Scalar) == 8, std::int64_t, std::int32_t>::type;
+  typedef Bits PairBits __attribute__((vector_size(2 * sizeof(Scalar))));
+  const PairBits magnitude = PairBits{} + std::numeric_limits<Bits>::max();
+  Pair acc = Pair{};
+  for (int k = 0; k < 2 * N + 2; k += 2) {
+    Pair pc, pe;
+    std::memcpy(&pc, &c[k], sizeof pc);
+    std::memcpy(&pe, &e[k], sizeof pe);
+    acc += reinterpret_cast<Pair>(reinterpret_cast<PairBits>(pc) & magnitude) +
+           reinterpret_cast<Pair>(reinterpret_cast<PairBits>(pe) & magnitude);
+  }
+  const Scalar sum = acc[0] + acc[1];
+  return ok && sum <= bound;
+#else
+  Scalar sc = Scalar(0), se = Scalar(0);
+  for (int k = 0; k < 2 * N + 2; ++k) {
+    sc += std::fabs(c[k]);
+    se += std::fabs(e[k]);
+  }
+  return ok && sc <= bound && se <= bound;
+#endif
+}
+
+/// Every derivative zero at both ends and the positions apart: the rest-to-rest move.
+template <class Scalar, int N>
+inline bool is_rest_to_rest(const std::array<Scalar, N + 1>& from,
+                            const std::array<Scalar, N + 1>& to) noexcept {
+  // +-0 is all bits zero but the sign: or the bits of all the derivatives, drop the sign.
+  using Bits = typename std::conditional<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>::type;
+  static_assert(sizeof(Bits) == sizeof(Scalar), "float or double");
+  Bits any = 0;
+  for (int r = 1; r <= N; ++r) {
+    Bits a, b;
+    std::memcpy(&a, &from[r], sizeof a);
+    std::memcpy(&b, &to[r], sizeof b);
+    any |= a | b;
+  }
+  return static_cast<Bits>(any << 1) == 0 && from[0] != to[0];
+}
+
+/// hermite_coefficients for both expansions of a rest-to-rest move. The right-hand side is
+/// (hi[0] - lo[0], 0, ..., 0), so the upper half is one column of the inverse times the
+/// height, and the solve's sums add only zeros to it: the result is the same to the bit, in
+/// 2N + 2 products instead of two solves. @see Eq. (17).
+template <class Scalar, int N>
+constexpr void rest_to_rest_coefficients(const std::array<Scalar, N + 1>& lo,
+                                         const std::array<Scalar, N + 1>& hi,
+                                         std::array<Scalar, 2 * N + 2>& c,
+                                         std::array<Scalar, 2 * N + 2>& e) noexcept {
+  constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
+  for (int r = 0; r <= N; ++r) {
+    c[r] = lo[r] * pc.inv_factorial[r];
+    e[r] = ((r % 2 == 0) ? hi[r] : -hi[r]) * pc.inv_factorial[r];  // q(x) = p(1 - x)
+  }
+  const Scalar up = hi[0] - lo[0], down = lo[0] - hi[0];
+  for (int j = 0; j <= N; ++j) {
+    c[N + 1 + j] = pc.hermite_inverse[j][0] * up;
+    e[N + 1 + j] = pc.hermite_inverse[j][0] * down;
+  }
+}
+
 }  // namespace detail
 
 /// Rest-to-rest boundary jet: position y, every derivative zero.
@@ -191,43 +328,60 @@ class BoundaryPolynomial {
   Result build(const Boundary& from, const Boundary& to, Scalar t1, Scalar t2) noexcept {
     if (!std::isfinite(t1) || !std::isfinite(t2)) return Result::NonFiniteTime;
     if (!(t2 > t1)) return Result::EmptyInterval;
-    for (int r = 0; r <= N; ++r)
-      if (!std::isfinite(from[r]) || !std::isfinite(to[r])) return Result::NonFiniteBoundary;
     const Scalar T = t2 - t1;
     const Scalar inv_T = Scalar(1) / T;
-    if (!std::isfinite(T) || !std::isfinite(inv_T) || !(T > Scalar(0))) return Result::EmptyInterval;
+    if (!std::isfinite(T) || !std::isfinite(inv_T) || !(T > Scalar(0))) {
+      for (int r = 0; r <= N; ++r)
+        if (!std::isfinite(from[r]) || !std::isfinite(to[r])) return Result::NonFiniteBoundary;
+      return Result::EmptyInterval;
+    }
+    // A non-finite boundary value is not checked here: it makes a coefficient non-finite, and
+    // the check of the tables below then reports NonFiniteBoundary (one check instead of two).
 
     // Derivatives with respect to delta: d^r y / d delta^r = T^r y^(r).
-    Boundary lo{}, hi{}, lo_rev{}, hi_rev{};
+    Boundary lo{}, hi{};
     Scalar Tr = Scalar(1);
     for (int r = 0; r <= N; ++r) {
       lo[r] = from[r] * Tr;
       hi[r] = to[r] * Tr;
-      // q(x) = p(1 - x): q^(r)(0) = (-1)^r p^(r)(1), q^(r)(1) = (-1)^r p^(r)(0).
-      lo_rev[r] = (r % 2 == 0) ? hi[r] : -hi[r];
-      hi_rev[r] = (r % 2 == 0) ? lo[r] : -lo[r];
       Tr *= T;
     }
-    const Coefficients c = detail::hermite_coefficients<Scalar, N>(lo, hi);
-    const Coefficients e = detail::hermite_coefficients<Scalar, N>(lo_rev, hi_rev);
-
-    Tables fwd{}, bwd{};
-    Scalar inv_Tr = Scalar(1);
-    Scalar probe = Scalar(0);  // v * 0 is 0 for finite v and NaN for inf or NaN: one check for all
-    for (int r = 0; r <= kJetOrder; ++r) {
-      const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
-      for (int k = 0; k + r <= kDegree; ++k) {
-        const Scalar f = detail::kPlanConstants<Scalar, N>.derivative[r][k] * inv_Tr;
-        fwd[r][k] = c[k + r] * f;
-        bwd[r][k] = sign * e[k + r] * f;
-        probe += (fwd[r][k] + bwd[r][k]) * Scalar(0);
+    // c expands p about delta = 0, e expands q(x) = p(1 - x) about x = 0, both by the Hermite
+    // solve, so that each reproduces its own end jet exactly.
+    Coefficients c, e;
+    if (detail::is_rest_to_rest<Scalar, N>(from, to)) {
+      detail::rest_to_rest_coefficients<Scalar, N>(lo, hi, c, e);
+    } else {
+      Boundary lo_rev{}, hi_rev{};
+      for (int r = 0; r <= N; ++r) {
+        // q^(r)(0) = (-1)^r p^(r)(1), q^(r)(1) = (-1)^r p^(r)(0).
+        lo_rev[r] = (r % 2 == 0) ? hi[r] : -hi[r];
+        hi_rev[r] = (r % 2 == 0) ? lo[r] : -lo[r];
       }
-      inv_Tr *= inv_T;
+#if FLATARM_PLAN_SIMD
+      detail::hermite_coefficients_both<Scalar, N>(lo, hi, lo_rev, hi_rev, c, e);
+#else
+      c = detail::hermite_coefficients<Scalar, N>(lo, hi);
+      e = detail::hermite_coefficients<Scalar, N>(lo_rev, hi_rev);
+#endif
     }
-    if (!std::isfinite(probe)) return Result::NonFiniteBoundary;
+
+    if (detail::products_stay_finite<Scalar, N>(c, e, inv_T)) {
+      // No table entry can overflow: build in place (a copy of the tables costs as much as
+      // computing them).
+      scale(c, e, inv_T, fwd_, bwd_);
+    } else {
+      Tables fwd, bwd;
+      scale(c, e, inv_T, fwd, bwd);
+      // v * 0 is 0 for finite v and NaN for inf or NaN: one check for all.
+      Scalar probe = Scalar(0);
+      for (int r = 0; r <= kJetOrder; ++r)
+        for (int k = 0; k + r <= kDegree; ++k) probe += (fwd[r][k] + bwd[r][k]) * Scalar(0);
+      if (!std::isfinite(probe)) return Result::NonFiniteBoundary;
+      fwd_ = fwd;
+      bwd_ = bwd;
+    }
     coefficients_ = c;
-    fwd_ = fwd;
-    bwd_ = bwd;
     t1_ = t1;
     t2_ = t2;
     inv_T_ = inv_T;
@@ -283,6 +437,49 @@ class BoundaryPolynomial {
  private:
   friend struct detail::BatchAccess;
   using Tables = std::array<Coefficients, kJetOrder + 1>;
+
+  /// Row r of each table: the coefficients from k = r on, times (k+r)!/k! T^-r, zero past the
+  /// degree. One row per instantiation, so that every loop has a compile-time length and
+  /// vectorises (the plain double loop ran scalar and was two thirds of the build).
+  FLATARM_NOINLINE static void scale(const Coefficients& c, const Coefficients& e, Scalar inv_T, Tables& fwd,
+                                     Tables& bwd) noexcept {
+#if FLATARM_PLAN_SIMD
+    scale_rows<0>(c.data(), e.data(), Scalar(1), inv_T, fwd, bwd);
+#else
+    Scalar inv_Tr = Scalar(1);
+    for (int r = 0; r <= kJetOrder; ++r) {
+      const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
+      for (int k = 0; k <= kDegree; ++k) {
+        const bool in = k + r <= kDegree;
+        const Scalar f = detail::kPlanConstants<Scalar, N>.derivative[r][k] * inv_Tr;
+        fwd[r][k] = in ? c[k + r] * f : Scalar(0);
+        bwd[r][k] = in ? sign * e[k + r] * f : Scalar(0);
+      }
+      inv_Tr *= inv_T;
+    }
+#endif
+  }
+
+  template <int r>
+  static void scale_rows(const Scalar* __restrict c, const Scalar* __restrict e, Scalar inv_Tr, Scalar inv_T,
+                         Tables& fwd, Tables& bwd) noexcept {
+    if constexpr (r <= kJetOrder) {
+      constexpr const detail::PlanConstants<Scalar, N>& pc = detail::kPlanConstants<Scalar, N>;
+      constexpr Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
+      Scalar* __restrict f = fwd[r].data();
+      Scalar* __restrict b = bwd[r].data();
+      for (int k = 0; k + r <= kDegree; ++k) {
+        const Scalar factor = pc.derivative[r][k] * inv_Tr;
+        f[k] = c[k + r] * factor;
+        b[k] = sign * e[k + r] * factor;
+      }
+      for (int k = kDegree + 1 - r; k <= kDegree; ++k) {
+        f[k] = Scalar(0);
+        b[k] = Scalar(0);
+      }
+      scale_rows<r + 1>(c, e, inv_Tr * inv_T, inv_T, fwd, bwd);
+    }
+  }
 
   static void jet(const Tables& tab, Scalar x, Jet<Scalar>& out) noexcept { jet_from<0>(tab, x, out); }
 
