@@ -83,13 +83,12 @@ void fuzz_generator(Bytes& in) {
   const flatarm::Status st = gen.plan(p, from, to, t1, t2);
 
   // The documented order: parameters, then times, then the interval, then the boundaries.
-  const flatarm::ParamCheck check = flatarm::validate(p);
+  const flatarm::Status check = flatarm::validate(p);
   bool finite_from = true;
   for (std::size_t r = 0; r < from.size(); ++r)
     finite_from = finite_from && std::isfinite(from[r]) && std::isfinite(to[r]);
   if (!check.ok()) {
-    if (st.result != Result::InvalidParameter || st.param.field != check.field ||
-        st.param.error != check.error)
+    if (st.result != check.result || st.field != check.field)
       fail("invalid parameters not reported as InvalidParameter naming the first bad field");
   } else if (!std::isfinite(t1) || !std::isfinite(t2)) {
     if (st.result != Result::NonFiniteTime) fail("non-finite time not reported as NonFiniteTime");

@@ -29,6 +29,7 @@
 #include "flatarm/model.hpp"
 #include "flatarm/parameters.hpp"
 #include "flatarm/polynomial.hpp"
+#include "flatarm/status.hpp"
 
 namespace flatarm {
 
@@ -40,29 +41,6 @@ struct MinTimeOptions {
   int cells{1024};         ///< initial cells per move
   int max_cells{65536};    ///< refinement stops here (then "unknown" counts as infeasible)
 };
-
-enum class MinTimeStatus : std::uint8_t {
-  Ok = 0,
-  InvalidParameter,      ///< the parameters fail validate()
-  InvalidLimits,         ///< a limit is NaN or <= 0
-  InvalidOptions,        ///< t_min, t_max, ratio, tolerance or cells out of range
-  NonFiniteBoundary,     ///< a boundary condition is not finite
-  InfeasibleAtBoundary,  ///< the boundary state itself violates a limit: no duration helps
-  InfeasibleInRange,     ///< no duration in [t_min, t_max] meets the limits
-};
-
-constexpr const char* describe(MinTimeStatus s) noexcept {
-  switch (s) {
-    case MinTimeStatus::Ok: return "ok";
-    case MinTimeStatus::InvalidParameter: return "invalid parameter";
-    case MinTimeStatus::InvalidLimits: return "a limit is not positive";
-    case MinTimeStatus::InvalidOptions: return "invalid search options";
-    case MinTimeStatus::NonFiniteBoundary: return "boundary condition is not finite";
-    case MinTimeStatus::InfeasibleAtBoundary: return "a boundary state violates a limit";
-    case MinTimeStatus::InfeasibleInRange: return "no duration in the search range meets the limits";
-  }
-  return "unknown";
-}
 
 /// Verdict on one duration.
 enum class Verdict : std::uint8_t { Feasible, Infeasible, Unknown };
@@ -77,14 +55,14 @@ struct DurationCheck {
 
 template <class Scalar>
 struct MinTime {
-  MinTimeStatus status{MinTimeStatus::Ok};
+  Status status{};                    ///< Result::Ok, or why no duration is returned
   Scalar duration{};                  ///< shortest feasible duration found [s]
   Scalar lower{};                     ///< an infeasible duration just below (0 if t_min was feasible)
   bool lower_certified{false};        ///< lower violates a limit at an actual sample (not only the bound)
   Quantity limiting{Quantity::None};  ///< the limit that stops a shorter move (or the violated one)
   double ratio{0};                    ///< bound/limit at `duration` (Ok) or the least violation (infeasible)
   int evaluations{0};                 ///< durations checked
-  constexpr bool ok() const noexcept { return status == MinTimeStatus::Ok; }
+  constexpr bool ok() const noexcept { return status.ok(); }
 };
 
 namespace detail {
@@ -177,18 +155,26 @@ MinTime<Scalar> min_time(const Parameters<Scalar>& params, const BoundaryJet<Sca
                          const BoundaryJet<Scalar, N>& to_s, const Limits<Scalar>& lim_s,
                          const MinTimeOptions& opt = {}) noexcept {
   MinTime<Scalar> out{};
-  if (!validate(params).ok()) {
-    out.status = MinTimeStatus::InvalidParameter;
+  Model<double> md{};
+  // The model of the double cast; the Scalar one must be valid too (a float model can overflow
+  // where the double one does not).
+  Model<Scalar> md_s{};
+  if (const Status st = Model<Scalar>::make(params, md_s); !st.ok()) {
+    out.status = st;
+    return out;
+  }
+  if (const Status st = Model<double>::make(params.template cast<double>(), md); !st.ok()) {
+    out.status = st;
     return out;
   }
   if (!lim_s.valid()) {
-    out.status = MinTimeStatus::InvalidLimits;
+    out.status = {Result::InvalidLimits};
     return out;
   }
   if (!(opt.t_min > 0) || !(opt.t_max > opt.t_min) || !std::isfinite(opt.t_max) || !(opt.ratio > 1.001) ||
       !(opt.tolerance > 1e-9) || !(opt.tolerance < opt.ratio - 1) || opt.cells < 1 ||
       opt.max_cells < opt.cells || opt.max_cells > (1 << 24)) {
-    out.status = MinTimeStatus::InvalidOptions;
+    out.status = {Result::InvalidOptions};
     return out;
   }
   BoundaryJet<double, N> from{}, to{};
@@ -196,11 +182,10 @@ MinTime<Scalar> min_time(const Parameters<Scalar>& params, const BoundaryJet<Sca
     from[k] = double(from_s[k]);
     to[k] = double(to_s[k]);
     if (!std::isfinite(from[k]) || !std::isfinite(to[k])) {
-      out.status = MinTimeStatus::NonFiniteBoundary;
+      out.status = {Result::NonFiniteBoundary};
       return out;
     }
   }
-  const Model<double> md = Model<double>::from(params.template cast<double>());
   const Limits<double> lim{double(lim_s.voltage), double(lim_s.torque), double(lim_s.deflection),
                            double(lim_s.current)};
 
@@ -215,7 +200,7 @@ MinTime<Scalar> min_time(const Parameters<Scalar>& params, const BoundaryJet<Sca
     double ratio = 0;
     const Quantity q = worst(magnitudes(x), lim, ratio);
     if (q != Quantity::None) {
-      out.status = MinTimeStatus::InfeasibleAtBoundary;
+      out.status = {Result::InfeasibleAtBoundary};
       out.limiting = q;
       out.ratio = ratio;
       return out;
@@ -244,7 +229,7 @@ MinTime<Scalar> min_time(const Parameters<Scalar>& params, const BoundaryJet<Sca
     }
   }
   if (hi == 0) {
-    out.status = MinTimeStatus::InfeasibleInRange;
+    out.status = {Result::InfeasibleInRange};
     out.limiting = least_q;
     out.ratio = least;
     return out;

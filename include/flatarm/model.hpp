@@ -3,8 +3,11 @@
 /// Parameters turned into the constants the inverse uses, computed once per plan
 /// (Pinocchio-style: immutable parameters, precomputed model).
 
+#include <cmath>
+
 #include "flatarm/jet.hpp"
 #include "flatarm/parameters.hpp"
+#include "flatarm/status.hpp"
 
 namespace flatarm {
 
@@ -33,7 +36,7 @@ struct Model {
   Scalar alpha_per_yddot{};  ///< JL/Ks
   Scalar volts_per_nm{};     ///< Rm/(eta_g eta_m Kg Km): resistive voltage per motor-side torque
 
-  /// Precomputes from validated parameters (the caller validates; see validate()).
+  /// Precomputes from validated parameters, unchecked (see make()).
   static constexpr Model from(const Parameters<Scalar>& p) noexcept {
     Model out{};
     out.mgh = p.m * p.g * p.h;
@@ -50,6 +53,35 @@ struct Model {
     out.alpha_per_yddot = out.JL * out.inv_Ks;
     out.volts_per_nm = out.Rm * out.amps_per_nm;
     return out;
+  }
+
+  /// Validates the parameters, then precomputes into `out` and checks that every derived
+  /// constant is representable: finite, and not flushed to 0 when its factors are not 0 (an
+  /// extreme but valid mass, stiffness or motor constant can overflow or underflow them).
+  /// On failure `out` is unchanged and the Status names the parameter or the quantity.
+  static constexpr Status make(const Parameters<Scalar>& p, Model& out) noexcept {
+    const Status valid = validate(p);
+    if (!valid.ok()) return valid;
+    const Model md = from(p);
+    // One test for the usual case: v * 0 is 0 for finite v, NaN for infinite v; a flushed
+    // constant is caught by the products below.
+    const Scalar probe = (md.mgh + md.inv_Ks + md.alpha_per_sin + md.alpha_per_yddot + md.k_emf +
+                          md.amps_per_nm + md.volts_per_nm) *
+                         Scalar(0);
+    const bool gravity = p.g != Scalar(0) && p.h != Scalar(0);
+    if (!(probe == Scalar(0)) || (gravity && (md.mgh == Scalar(0) || md.alpha_per_sin == Scalar(0))) ||
+        md.inv_Ks == Scalar(0) || md.alpha_per_yddot == Scalar(0) || md.k_emf == Scalar(0) ||
+        md.amps_per_nm == Scalar(0) || md.volts_per_nm == Scalar(0)) {
+      if (!std::isfinite(md.mgh) || (gravity && md.mgh == Scalar(0))) return {Result::GravityTorqueOutOfRange};
+      if (!std::isfinite(md.inv_Ks) || md.inv_Ks == Scalar(0)) return {Result::ComplianceOutOfRange};
+      if (!std::isfinite(md.k_emf) || !std::isfinite(md.amps_per_nm) || md.k_emf == Scalar(0) ||
+          md.amps_per_nm == Scalar(0))
+        return {Result::MotorGainOutOfRange};
+      if (!std::isfinite(md.volts_per_nm) || md.volts_per_nm == Scalar(0)) return {Result::VoltageGainOutOfRange};
+      return {Result::DeflectionGainOutOfRange};
+    }
+    out = md;
+    return {};
   }
 
   /// States and inputs from the flat output's jet (defined in inverse.hpp).

@@ -1,7 +1,8 @@
 #pragma once
 /// @file sequence.hpp
 /// Via-point sequences: y0 at t0, then through via points (y_i, t_i), one boundary polynomial
-/// per segment, evaluated by one generator with at most MaxSegments segments (no heap).
+/// per segment (PiecewisePolynomial, a trajectory), driven through the single-link model by
+/// Sequence (a FeedForward), with at most MaxSegments segments (no heap).
 ///
 /// Continuity: neighbouring segments are built from the same jet at their common via point, so
 /// y is C^4 at every joint (y^(5) may jump; the inverse needs only y..y''''), and the voltage
@@ -16,15 +17,18 @@
 ///   a monotone-looking path, no overshoot at reversals); higher derivatives zero. Needs times.
 /// The first and the last point are always at rest.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
+#include "flatarm/feedforward.hpp"
 #include "flatarm/generator.hpp"
 #include "flatarm/inverse.hpp"
 #include "flatarm/min_time.hpp"
 #include "flatarm/model.hpp"
 #include "flatarm/polynomial.hpp"
+#include "flatarm/status.hpp"
 
 namespace flatarm {
 
@@ -38,51 +42,29 @@ struct Via {
 
 enum class ViaShape : std::uint8_t { Rest, Smooth };
 
-enum class SequenceError : std::uint8_t {
-  None = 0,
-  NoSegments,       ///< count < 1
-  TooManySegments,  ///< count > MaxSegments
-  MissingTime,      ///< a via time is NaN (use fill_min_times first)
-  Segment,          ///< segment `segment` failed to plan; see status
-};
-
-struct SequenceStatus {
-  SequenceError error{SequenceError::None};
-  Status status{};  ///< the failing segment's status (times not increasing: EmptyInterval)
-  int segment{-1};
-  constexpr bool ok() const noexcept { return error == SequenceError::None; }
-};
-
-constexpr const char* describe(SequenceError e) noexcept {
-  switch (e) {
-    case SequenceError::None: return "ok";
-    case SequenceError::NoSegments: return "no via points";
-    case SequenceError::TooManySegments: return "more via points than segments";
-    case SequenceError::MissingTime: return "a via point has no time";
-    case SequenceError::Segment: return "a segment failed to plan";
-  }
-  return "unknown";
-}
-
-template <class Scalar, int MaxSegments, int N = 4>
-class Sequence {
+/// The via-point trajectory: one boundary polynomial per segment (the trajectory concept,
+/// trajectory.hpp); the joins are its breakpoints (y^(5) may jump there). Built by
+/// Sequence::plan.
+template <class ScalarT, int MaxSegments, int N = 4>
+class PiecewisePolynomial {
   static_assert(MaxSegments >= 1, "at least one segment");
 
  public:
+  using Scalar = ScalarT;
+  using Flat = Jet<Scalar>;
   using Polynomial = BoundaryPolynomial<Scalar, N>;
   using Boundary = typename Polynomial::Boundary;
   static constexpr int kMaxSegments = MaxSegments;
 
-  /// Plans y0 at t0 through via[0..count-1]. On failure *this is unchanged.
-  SequenceStatus plan(const Parameters<Scalar>& params, Scalar y0, Scalar t0, const Via<Scalar>* via,
-                      int count, ViaShape shape = ViaShape::Rest) noexcept {
-    SequenceStatus st{};
-    if (count < 1 || via == nullptr) return {SequenceError::NoSegments, {}, -1};
-    if (count > MaxSegments) return {SequenceError::TooManySegments, {}, -1};
-    const ParamCheck check = validate(params);
-    if (!check.ok()) return {SequenceError::Segment, {Result::InvalidParameter, check}, -1};
+  /// Plans y0 at t0 through via[0..count-1] under the model `md` (Model::make), each segment
+  /// checked as Generator::plan checks one. On failure *this is unchanged and the Status names
+  /// the segment (0-based; -1 when no segment is to blame).
+  Status build(const Model<Scalar>& md, Scalar y0, Scalar t0, const Via<Scalar>* via, int count,
+               ViaShape shape = ViaShape::Rest) noexcept {
+    if (count < 1 || via == nullptr) return {Result::NoSegments};
+    if (count > MaxSegments) return {Result::TooManySegments};
     for (int i = 0; i < count; ++i)
-      if (std::isnan(via[i].t)) return {SequenceError::MissingTime, {}, i};
+      if (std::isnan(via[i].t)) return {Result::MissingTime, Field::none, static_cast<std::int16_t>(i)};
 
     std::array<Polynomial, MaxSegments> segs{};
     Boundary from = at_rest<Scalar, N>(y0);
@@ -91,20 +73,21 @@ class Sequence {
       Boundary to = at_rest<Scalar, N>(via[i].y);
       if (shape == ViaShape::Smooth && i + 1 < count)
         to[1] = smooth_velocity(y_at(i - 1, y0, via), t_at(i - 1, t0, via), via[i], via[i + 1]);
-      const Result r = segs[i].build(from, to, t_from, via[i].t);
-      if (r != Result::Ok) return {SequenceError::Segment, {r, {}}, i};
+      Status st = Generator<Scalar, N>::build(md, segs[i], from, to, t_from, via[i].t);
+      if (!st.ok()) {
+        st.segment = static_cast<std::int16_t>(i);
+        return st;
+      }
       from = to;
       t_from = via[i].t;
     }
     segs_ = segs;
     count_ = count;
-    model_ = Model<Scalar>::from(params);
-    return st;
+    return {};
   }
 
-  /// The feed-forward at t: the segment containing t (a joint belongs to the earlier segment).
-  Phase sample(Scalar t, Sample<Scalar>& out) const noexcept {
-    out.t = t;
+  /// The jet at t from the segment containing t (a joint belongs to the earlier segment).
+  Phase evaluate(Scalar t, Jet<Scalar>& out) const noexcept {
     int lo = 0, hi = count_ - 1;
     while (lo < hi) {  // first segment whose end is >= t; bounded by log2(MaxSegments) steps
       const int mid = (lo + hi) / 2;
@@ -113,18 +96,22 @@ class Sequence {
       else
         hi = mid;
     }
-    out.phase = segs_[lo].evaluate(t, out.y);
+    Phase phase = segs_[lo].evaluate(t, out);
     // Before/After only outside the whole sequence (a segment's own phase says less).
-    if ((out.phase == Phase::Before && lo > 0) || (out.phase == Phase::After && lo < count_ - 1))
-      out.phase = Phase::Moving;
-    inverse(model_, out.y, out.x);
-    return out.phase;
+    if ((phase == Phase::Before && lo > 0) || (phase == Phase::After && lo < count_ - 1)) phase = Phase::Moving;
+    return phase;
+  }
+
+  Scalar t_start() const noexcept { return segs_[0].t1(); }
+  Scalar t_end() const noexcept { return segs_[count_ - 1].t2(); }
+  /// The joins between segments, ascending.
+  int breakpoints(Scalar* out, int capacity) const noexcept {
+    for (int i = 0; i + 1 < count_ && i < capacity; ++i) out[i] = segs_[i].t2();
+    return count_ - 1;
   }
 
   int segments() const noexcept { return count_; }
   const Polynomial& segment(int i) const noexcept { return segs_[i]; }
-  Scalar t_start() const noexcept { return segs_[0].t1(); }
-  Scalar t_end() const noexcept { return segs_[count_ - 1].t2(); }
 
  private:
   static Scalar y_at(int i, Scalar y0, const Via<Scalar>* via) noexcept { return i < 0 ? y0 : via[i].y; }
@@ -139,31 +126,68 @@ class Sequence {
 
   std::array<Polynomial, MaxSegments> segs_{};
   int count_{1};
-  Model<Scalar> model_{Model<Scalar>::from(Parameters<Scalar>::table1())};
+};
+
+/// The via-point feed-forward: the piecewise trajectory driven through the single-link model.
+template <class Scalar, int MaxSegments, int N = 4>
+class Sequence : public FeedForward<PiecewisePolynomial<Scalar, MaxSegments, N>, Model<Scalar>> {
+  using Base = FeedForward<PiecewisePolynomial<Scalar, MaxSegments, N>, Model<Scalar>>;
+  using Base::arm_;
+  using Base::trajectory_;
+
+ public:
+  using Trajectory = PiecewisePolynomial<Scalar, MaxSegments, N>;
+  using Polynomial = typename Trajectory::Polynomial;
+  using Boundary = typename Trajectory::Boundary;
+  static constexpr int kMaxSegments = MaxSegments;
+
+  Sequence() noexcept : Base(Trajectory{}, Model<Scalar>::from(Parameters<Scalar>::table1())) {}
+
+  /// Plans y0 at t0 through via[0..count-1]. On failure *this is unchanged.
+  Status plan(const Parameters<Scalar>& params, Scalar y0, Scalar t0, const Via<Scalar>* via, int count,
+              ViaShape shape = ViaShape::Rest) noexcept {
+    if (count < 1 || via == nullptr) return {Result::NoSegments};
+    if (count > MaxSegments) return {Result::TooManySegments};
+    Model<Scalar> md{};
+    const Status st = Model<Scalar>::make(params, md);
+    if (!st.ok()) return st;
+    return plan(md, y0, t0, via, count, shape);
+  }
+
+  /// The same under a model made before (Model::make).
+  Status plan(const Model<Scalar>& md, Scalar y0, Scalar t0, const Via<Scalar>* via, int count,
+              ViaShape shape = ViaShape::Rest) noexcept {
+    const Status st = trajectory_.build(md, y0, t0, via, count, shape);
+    if (st.ok()) arm_ = md;
+    return st;
+  }
+
+  int segments() const noexcept { return trajectory_.segments(); }
+  const Polynomial& segment(int i) const noexcept { return trajectory_.segment(i); }
+  const Model<Scalar>& model() const noexcept { return arm_; }
 };
 
 /// Fills every missing via time (NaN) with the minimum-time rest-to-rest segment under the
 /// limits (times that are given are kept, as absolute times). Not real-time (see min_time.hpp).
-/// Returns the first failing segment's result in `failed` (-1 when all are Ok).
+/// On failure the Status names the first failing segment (0-based).
 template <class Scalar>
-MinTimeStatus fill_min_times(const Parameters<Scalar>& params, const Limits<Scalar>& limits, Scalar y0,
-                             Scalar t0, Via<Scalar>* via, int count, int& failed,
-                             const MinTimeOptions& opt = {}) noexcept {
-  failed = -1;
+Status fill_min_times(const Parameters<Scalar>& params, const Limits<Scalar>& limits, Scalar y0, Scalar t0,
+                      Via<Scalar>* via, int count, const MinTimeOptions& opt = {}) noexcept {
   Scalar y_prev = y0, t_prev = t0;
   for (int i = 0; i < count; ++i) {
     if (std::isnan(via[i].t)) {
       const MinTime<Scalar> mt = min_time_rest_to_rest<Scalar>(params, y_prev, via[i].y, limits, opt);
       if (!mt.ok()) {
-        failed = i;
-        return mt.status;
+        Status st = mt.status;
+        st.segment = static_cast<std::int16_t>(i);
+        return st;
       }
       via[i].t = t_prev + mt.duration;
     }
     y_prev = via[i].y;
     t_prev = via[i].t;
   }
-  return MinTimeStatus::Ok;
+  return {};
 }
 
 }  // namespace flatarm

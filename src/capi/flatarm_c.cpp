@@ -11,23 +11,18 @@
 namespace {
 
 using flatarm::Field;
-using flatarm::ParamError;
 using flatarm::Phase;
 using flatarm::Result;
 
 // The C enums are the C++ ones spelled in C: a cast converts between them.
-static_assert(FLATARM_OK == int(Result::Ok) && FLATARM_INVALID_PARAMETER == int(Result::InvalidParameter) &&
-              FLATARM_NONFINITE_BOUNDARY == int(Result::NonFiniteBoundary) &&
-              FLATARM_NONFINITE_TIME == int(Result::NonFiniteTime) &&
-              FLATARM_EMPTY_INTERVAL == int(Result::EmptyInterval));
+// The planning results group the C++ ones (c_result below).
 static_assert(FLATARM_PHASE_BEFORE == int(Phase::Before) && FLATARM_PHASE_MOVING == int(Phase::Moving) &&
               FLATARM_PHASE_AFTER == int(Phase::After) &&
               FLATARM_PHASE_INVALID_TIME == int(Phase::InvalidTime));
-static_assert(FLATARM_PARAM_OK == int(ParamError::None) &&
-              FLATARM_PARAM_NOT_FINITE == int(ParamError::NotFinite) &&
-              FLATARM_PARAM_NOT_POSITIVE == int(ParamError::NotPositive) &&
-              FLATARM_PARAM_NEGATIVE == int(ParamError::Negative) &&
-              FLATARM_PARAM_NOT_EFFICIENCY == int(ParamError::NotEfficiency));
+static_assert(FLATARM_PARAM_OK == int(Result::Ok) && FLATARM_PARAM_NOT_FINITE == int(Result::ParameterNotFinite) &&
+              FLATARM_PARAM_NOT_POSITIVE == int(Result::ParameterNotPositive) &&
+              FLATARM_PARAM_NEGATIVE == int(Result::ParameterNegative) &&
+              FLATARM_PARAM_NOT_EFFICIENCY == int(Result::ParameterNotEfficiency));
 static_assert(FLATARM_FIELD_M == int(Field::m) && FLATARM_FIELD_KS == int(Field::Ks) &&
               FLATARM_FIELD_H == int(Field::h) && FLATARM_FIELD_KM == int(Field::Km) &&
               FLATARM_FIELD_KG == int(Field::Kg) && FLATARM_FIELD_JH == int(Field::Jh) &&
@@ -79,59 +74,50 @@ const flatarm::Generator<S>& state(const typename CTypes<S>::Gen* g) noexcept {
   return *std::launder(reinterpret_cast<const flatarm::Generator<S>*>(g->storage_));
 }
 
+// Member by member from the field table (field.hpp): a field added there is mapped here.
 template <class S, class C>
 flatarm::Parameters<S> to_cpp(const C& c) noexcept {
   flatarm::Parameters<S> p;
-  p.m = c.m;
-  p.Ks = c.Ks;
-  p.h = c.h;
-  p.Km = c.Km;
-  p.Kg = c.Kg;
-  p.Jh = c.Jh;
-  p.JL = c.JL;
-  p.Rm = c.Rm;
-  p.b = c.b;
-  p.fc = c.fc;
-  p.g = c.g;
-  p.eta_g = c.eta_g;
-  p.eta_m = c.eta_m;
-  p.vmax = c.vmax;
-  p.imax = c.imax;
+#define FLATARM_TO_CPP(name, def, unit, text, rule) p.name = c.name;
+  FLATARM_PARAMETER_FIELDS(FLATARM_TO_CPP)
+  FLATARM_AMPLIFIER_FIELDS(FLATARM_TO_CPP)
+#undef FLATARM_TO_CPP
   return p;
 }
 
 template <class S, class C>
 void to_c(const flatarm::Parameters<S>& p, C& c) noexcept {
-  c.m = p.m;
-  c.Ks = p.Ks;
-  c.h = p.h;
-  c.Km = p.Km;
-  c.Kg = p.Kg;
-  c.Jh = p.Jh;
-  c.JL = p.JL;
-  c.Rm = p.Rm;
-  c.b = p.b;
-  c.fc = p.fc;
-  c.g = p.g;
-  c.eta_g = p.eta_g;
-  c.eta_m = p.eta_m;
-  c.vmax = p.vmax;
-  c.imax = p.imax;
+#define FLATARM_TO_C(name, def, unit, text, rule) c.name = p.name;
+  FLATARM_PARAMETER_FIELDS(FLATARM_TO_C)
+  FLATARM_AMPLIFIER_FIELDS(FLATARM_TO_C)
+#undef FLATARM_TO_C
 }
 
-void report(flatarm_param_check* bad, flatarm::ParamCheck check) noexcept {
+flatarm_result c_result(flatarm::Status st) noexcept {
+  if (flatarm::is_parameter_error(st.result)) return FLATARM_INVALID_PARAMETER;
+  if (flatarm::is_range_error(st.result)) return FLATARM_OUT_OF_RANGE;
+  switch (st.result) {
+    case Result::Ok: return FLATARM_OK;
+    case Result::NonFiniteTime: return FLATARM_NONFINITE_TIME;
+    case Result::EmptyInterval: return FLATARM_EMPTY_INTERVAL;
+    default: return FLATARM_NONFINITE_BOUNDARY;  // the only other result of Generator::plan
+  }
+}
+
+void report(flatarm_param_check* bad, flatarm::Status st) noexcept {
   if (bad == nullptr) return;
-  bad->field = static_cast<flatarm_field>(check.field);
-  bad->error = static_cast<flatarm_param_error>(check.error);
+  const bool param = flatarm::is_parameter_error(st.result);
+  bad->field = param ? static_cast<flatarm_field>(st.field) : FLATARM_FIELD_NONE;
+  bad->error = param ? static_cast<flatarm_param_error>(st.result) : FLATARM_PARAM_OK;
 }
 
 template <class S>
 flatarm_result validate(const typename CTypes<S>::Params* p, flatarm_param_check* bad) noexcept {
   report(bad, {});
   if (p == nullptr) return FLATARM_NULL_ARGUMENT;
-  const flatarm::ParamCheck check = flatarm::validate(to_cpp<S>(*p));
+  const flatarm::Status check = flatarm::validate(to_cpp<S>(*p));
   report(bad, check);
-  return check.ok() ? FLATARM_OK : FLATARM_INVALID_PARAMETER;
+  return c_result(check);
 }
 
 template <class S>
@@ -145,8 +131,8 @@ flatarm_result plan(typename CTypes<S>::Gen* gen, const typename CTypes<S>::Para
     hi[r] = to[r];
   }
   const flatarm::Status st = state<S>(gen).plan(to_cpp<S>(*p), lo, hi, t1, t2);
-  report(bad, st.param);
-  return static_cast<flatarm_result>(st.result);
+  report(bad, st);
+  return c_result(st);
 }
 
 template <class S>
@@ -187,12 +173,20 @@ flatarm_phase sample(const typename CTypes<S>::Gen* gen, S t, typename CTypes<S>
 extern "C" {
 
 const char* flatarm_result_name(flatarm_result r) {
-  if (r == FLATARM_NULL_ARGUMENT) return "null argument";
-  return flatarm::describe(static_cast<Result>(r));
+  switch (r) {
+    case FLATARM_OK: return flatarm::describe(Result::Ok);
+    case FLATARM_INVALID_PARAMETER: return "invalid parameter";
+    case FLATARM_NONFINITE_BOUNDARY: return flatarm::describe(Result::NonFiniteBoundary);
+    case FLATARM_NONFINITE_TIME: return flatarm::describe(Result::NonFiniteTime);
+    case FLATARM_EMPTY_INTERVAL: return flatarm::describe(Result::EmptyInterval);
+    case FLATARM_OUT_OF_RANGE: return "a quantity derived from the inputs is out of range";
+    case FLATARM_NULL_ARGUMENT: return "null argument";
+  }
+  return "unknown result";
 }
 const char* flatarm_field_name(flatarm_field f) { return flatarm::field_name(static_cast<Field>(f)); }
 const char* flatarm_param_error_name(flatarm_param_error e) {
-  return flatarm::describe(static_cast<ParamError>(e));
+  return flatarm::describe(static_cast<Result>(e));
 }
 
 void flatarm_params_default_f(flatarm_params_f* p) {

@@ -130,13 +130,13 @@ bool resolve_vias(const LimitOptions& o, std::vector<Via<double>>& via, std::str
 std::string explain(const MinTime<double>& mt, const Limits<double>& lim) {
   std::ostringstream os;
   os.precision(4);
-  os << describe(mt.status);
+  os << describe(mt.status.result);
   if (mt.limiting != Quantity::None) {
     const double limit = lim.of(mt.limiting);
     os << ": " << describe(mt.limiting) << " needs about " << mt.ratio * limit << " " << unit(mt.limiting)
        << " > " << limit << " " << unit(mt.limiting);
-    if (mt.status == MinTimeStatus::InfeasibleInRange) os << " at best over durations of 1 ms to 1000 s";
-    if (mt.status == MinTimeStatus::InfeasibleAtBoundary) os << " at a boundary state, for any duration";
+    if (mt.status.result == Result::InfeasibleInRange) os << " at best over durations of 1 ms to 1000 s";
+    if (mt.status.result == Result::InfeasibleAtBoundary) os << " at a boundary state, for any duration";
   }
   return os.str();
 }

@@ -17,16 +17,6 @@ namespace flatarm::cli {
 
 namespace {
 
-const char* rule_text(Rule rule) {
-  switch (rule) {
-    case Rule::Finite: return "finite";
-    case Rule::Positive: return "must be > 0";
-    case Rule::NonNegative: return "must be >= 0";
-    case Rule::Efficiency: return "must be in (0, 1]";
-  }
-  return "";
-}
-
 std::string known_keys() {
   std::string s;
   for (const auto& info : kFields) {
@@ -145,13 +135,23 @@ bool load_parameters(const ParamSource& source, Parameters<double>& p, std::stri
 }
 
 template <class Scalar>
-std::string check_parameters(const Parameters<Scalar>& p) {
-  const ParamCheck check = validate(p);
-  if (check.ok()) return {};
-  return std::string("parameter ") + field_name(check.field) + " " + describe(check.error) + " (got " +
-         format_number(field_value(p, check.field)) + ")";
+std::string explain(const Status& st, const Parameters<Scalar>& p) {
+  if (is_parameter_error(st.result))
+    return std::string("parameter ") + field_name(st.field) + " " + describe(st.result) + " (got " +
+           format_number(field_value(p, st.field)) + ")";
+  if (is_range_error(st.result)) return std::string("the parameters are valid, but ") + describe(st.result);
+  return describe(st.result);
 }
 
+template <class Scalar>
+std::string check_parameters(const Parameters<Scalar>& p) {
+  Model<Scalar> md{};
+  const Status st = Model<Scalar>::make(p, md);
+  return st.ok() ? std::string() : explain(st, p);
+}
+
+template std::string explain(const Status&, const Parameters<double>&);
+template std::string explain(const Status&, const Parameters<float>&);
 template std::string check_parameters(const Parameters<double>&);
 template std::string check_parameters(const Parameters<float>&);
 
@@ -168,7 +168,7 @@ std::string dump_toml(const Parameters<double>& p) {
     s += "]";
     if (info.rule != Rule::Finite) {
       s += ", ";
-      s += rule_text(info.rule);
+      s += describe(info.rule);
     }
     s += "\n";
     s += info.name;

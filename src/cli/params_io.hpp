@@ -7,7 +7,9 @@
 #include <string_view>
 #include <vector>
 
+#include "flatarm/model.hpp"
 #include "flatarm/parameters.hpp"
+#include "flatarm/status.hpp"
 
 namespace CLI {
 class App;
@@ -39,7 +41,13 @@ bool apply_set(std::string_view assignment, Parameters<double>& p, std::string& 
 /// Table 1, then the file, then the --set list. Does not validate (see check_parameters).
 bool load_parameters(const ParamSource& source, Parameters<double>& p, std::string& error);
 
-/// Empty when `p` is valid, else e.g. "parameter Ks must be > 0 (got -1)".
+/// The core's Status in words: "parameter Ks must be > 0 (got -1)" for a parameter (with
+/// the value from `p`), the description of the derived quantity or other result otherwise.
+template <class Scalar>
+std::string explain(const Status& st, const Parameters<Scalar>& p);
+
+/// Empty when `p` is valid (validate() and the derived quantities of Model::make), else the
+/// explanation of the core's Status.
 template <class Scalar>
 std::string check_parameters(const Parameters<Scalar>& p);
 

@@ -18,12 +18,14 @@ struct PlanCommand {
   std::string output;
 };
 
-/// Samples in Scalar at the grid's times (computed in double, then rounded once to Scalar).
-template <class Scalar>
-bool write_samples(const Plan& plan, Output& sink) {
-  return write_rows(sink, kFeedforwardHeader, plan.grid.count, [&](CsvBuffer& csv, std::uint64_t k) {
-    Sample<Scalar> s{};
-    sample_plan(plan, static_cast<Scalar>(plan.grid.time(k)), s);
+/// Samples any feed-forward at the grid's times (computed in double, then rounded once to
+/// its Scalar).
+template <class FF>
+bool write_samples(const FF& ff, const SampleGrid& grid, Output& sink) {
+  using Scalar = typename FF::Scalar;
+  return write_rows(sink, kFeedforwardHeader, grid.count, [&](CsvBuffer& csv, std::uint64_t k) {
+    typename FF::SampleType s{};
+    ff.sample(static_cast<Scalar>(grid.time(k)), s);
     append_feedforward(csv, s);
     csv.end_row();
   });
@@ -42,10 +44,7 @@ int run_plan(const PlanCommand& cmd, std::ostream& out, std::ostream& err) {
     return kExitUsage;
   }
   // A write failure stops the rows early; commit() reports it and removes the temporary.
-  if (plan.scalar == ScalarType::Float)
-    write_samples<float>(plan, sink);
-  else
-    write_samples<double>(plan, sink);
+  with_plan_feedforward(plan, [&](const auto& ff) { return write_samples(ff, plan.grid, sink); });
   if (!sink.commit(error)) {
     err << "flatarm plan: " << error << "\n";
     return kExitUsage;

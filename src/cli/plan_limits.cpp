@@ -8,7 +8,6 @@
 
 #include "flatarm/min_time.hpp"
 #include "flatarm/sequence.hpp"
-#include "flatarm/sim/input.hpp"
 #include "params_io.hpp"
 
 namespace flatarm::cli {
@@ -44,13 +43,14 @@ bool build_sequence(Plan& p, std::vector<Via<double>>& via, std::string& error) 
     return false;
   }
   via.push_back({p.to[0], p.t2});
-  const SequenceStatus st =
-      p.sequence.d.plan(p.params, p.from[0], p.t1, via.data(), static_cast<int>(via.size()));
+  const Status st = p.sequence.d.plan(p.model_d, p.from[0], p.t1, via.data(), static_cast<int>(via.size()));
   if (!st.ok()) {
-    error = std::string("cannot plan the sequence: ") + describe(st.error);
-    if (st.error == SequenceError::Segment) {
-      error += ": segment " + std::to_string(st.segment + 1) + ": " + describe(st.status.result);
-      if (st.status.result == Result::EmptyInterval) error += " (via times must increase from --t1)";
+    error = "cannot plan the sequence: ";
+    if (st.segment >= 0 && st.result != Result::MissingTime) {
+      error += "a segment failed to plan: segment " + std::to_string(st.segment + 1) + ": " + describe(st.result);
+      if (st.result == Result::EmptyInterval) error += " (via times must increase from --t1)";
+    } else {
+      error += describe(st.result);
     }
     return false;
   }
@@ -58,12 +58,11 @@ bool build_sequence(Plan& p, std::vector<Via<double>>& via, std::string& error) 
     std::vector<Via<float>> vf;
     vf.reserve(via.size());
     for (const Via<double>& v : via) vf.push_back({static_cast<float>(v.y), static_cast<float>(v.t)});
-    const Parameters<float> pf = p.params.cast<float>();
-    if (!p.sequence.f
-             .plan(pf, static_cast<float>(p.from[0]), static_cast<float>(p.t1), vf.data(),
-                   static_cast<int>(vf.size()))
-             .ok()) {
-      error = "cannot plan the sequence in float";
+    const Status sf = p.sequence.f.plan(p.model_f, static_cast<float>(p.from[0]), static_cast<float>(p.t1),
+                                        vf.data(), static_cast<int>(vf.size()));
+    if (!sf.ok()) {
+      error = std::string("cannot plan the sequence in float: ") + describe(sf.result);
+      if (sf.segment >= 0) error += " (segment " + std::to_string(sf.segment + 1) + ")";
       return false;
     }
   }
@@ -89,10 +88,6 @@ bool resolve_limits(const PlanOptions& o, Plan& p, std::string& error) {
         return false;
       }
     return true;
-  }
-  if (std::string bad = check_parameters(p.params); !bad.empty()) {
-    error = std::move(bad);
-    return false;
   }
   Limits<double> lim{};
   if (!parse_limits(lo, p.params, lim, error)) return false;
@@ -142,36 +137,6 @@ std::string prefix_lines(const std::string& prefix, const std::string& text) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) out += prefix + line + "\n";
   return out;
-}
-
-sim::Input sequence_feedforward_input(const Plan& plan) {
-  sim::Input in;
-  in.kind = sim::InputKind::Voltage;
-  if (plan.scalar == ScalarType::Float) {
-    const Sequence<float, kMaxSegments> seq = plan.sequence.f;
-    in.value = [seq](double t) {
-      Sample<float> s{};
-      seq.sample(static_cast<float>(t), s);
-      return static_cast<double>(s.x.voltage);
-    };
-  } else {
-    const Sequence<double, kMaxSegments> seq = plan.sequence.d;
-    in.value = [seq](double t) {
-      Sample<double> s{};
-      seq.sample(t, s);
-      return s.x.voltage;
-    };
-  }
-  const Sequence<double, kMaxSegments>& seq = plan.sequence.d;
-  for (int i = 0; i < seq.segments(); ++i) {
-    const auto& poly = seq.segment(i);
-    Generatord g;  // the same polynomial as a generator, for the sign-change search
-    if (!g.plan(plan.params, poly.start_jet(), poly.end_jet(), poly.t1(), poly.t2()).ok()) continue;
-    in.breakpoints.push_back(poly.t1());
-    for (double t : sim::theta_dot_sign_changes(g)) in.breakpoints.push_back(t);
-  }
-  in.breakpoints.push_back(seq.t_end());
-  return in;
 }
 
 }  // namespace flatarm::cli

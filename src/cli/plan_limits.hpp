@@ -7,10 +7,6 @@
 
 #include "plan_options.hpp"
 
-namespace flatarm::sim {
-struct Input;
-}
-
 namespace flatarm::cli {
 
 /// Called by resolve_plan once from, to, t1 and the parameters are known: sets plan.t2 for
@@ -21,20 +17,10 @@ bool resolve_limits(const PlanOptions& o, Plan& plan, std::string& error);
 /// Each line of `text` with `prefix`, newline-terminated ("" for empty text).
 std::string prefix_lines(const std::string& prefix, const std::string& text);
 
-/// The plan's feed-forward at t: the sequence when there is one, else the generator.
+/// The plan's feed-forward at t in Scalar (through with_feedforward).
 template <class Scalar>
 Phase sample_plan(const Plan& plan, Scalar t, Sample<Scalar>& s) noexcept {
-  if (plan.sequence.active) {
-    if constexpr (std::is_same_v<Scalar, float>)
-      return plan.sequence.f.sample(t, s);
-    else
-      return plan.sequence.d.sample(t, s);
-  }
-  return plan.generator<Scalar>().sample(t, s);
+  return with_feedforward<Scalar>(plan, [&](const auto& ff) noexcept { return ff.sample(t, s); });
 }
-
-/// The simulator's input for a via-point sequence (voltage; float arithmetic when the plan's
-/// scalar is float), breakpoints at every joint and every planned theta' sign change.
-sim::Input sequence_feedforward_input(const Plan& plan);
 
 }  // namespace flatarm::cli

@@ -92,24 +92,27 @@ bool parse_times(const PlanOptions& o, Plan& plan, std::string& error) {
   return true;
 }
 
+/// The model in Scalar (the one validation of the parameters, by the core).
 template <class Scalar>
-bool plan_generator(const Plan& plan, Generator<Scalar>& gen, std::string& error) {
-  const Parameters<Scalar> p = plan.params.template cast<Scalar>();
-  if (std::string bad = check_parameters(p); !bad.empty()) {
-    error = std::move(bad);
-    if constexpr (std::is_same_v<Scalar, float>) error += " when rounded to float";
-    return false;
-  }
+bool make_model(const Parameters<double>& params, Model<Scalar>& md, std::string& error) {
+  const Parameters<Scalar> p = params.template cast<Scalar>();
+  const Status st = Model<Scalar>::make(p, md);
+  if (st.ok()) return true;
+  error = explain(st, p);
+  if constexpr (std::is_same_v<Scalar, float>) error += " when rounded to float";
+  return false;
+}
+
+template <class Scalar>
+bool plan_generator(const Plan& plan, const Model<Scalar>& md, Generator<Scalar>& gen, std::string& error) {
   typename Generator<Scalar>::Boundary from{}, to{};
   for (std::size_t r = 0; r < from.size(); ++r) {
     from[r] = Scalar(plan.from[r]);
     to[r] = Scalar(plan.to[r]);
   }
-  const Status st = gen.plan(p, from, to, Scalar(plan.t1), Scalar(plan.t2));
+  const Status st = gen.plan(md, from, to, Scalar(plan.t1), Scalar(plan.t2));
   if (st.ok()) return true;
   error = std::string("cannot plan the move: ") + describe(st.result);
-  // Every input is finite by now, so this means y^(r) (t2 - t1)^r overflowed.
-  if (st.result == Result::NonFiniteBoundary) error += " after scaling by the duration (out of range)";
   if constexpr (std::is_same_v<Scalar, float>) error += " in float";
   return false;
 }
@@ -170,10 +173,12 @@ bool resolve_plan(const PlanOptions& o, Plan& plan, std::string& error) {
     return false;
   }
   if (!load_parameters(o.params, p.params, error)) return false;
+  if (!make_model(p.params, p.model_d, error)) return false;
+  if (p.scalar == ScalarType::Float && !make_model(p.params, p.model_f, error)) return false;
   if (!resolve_limits(o, p, error)) return false;
   if (!make_grid(p.t1, p.t2 + p.hold, p.rate, p.grid, error)) return false;
-  if (!plan_generator(p, p.generator_d, error)) return false;
-  if (p.scalar == ScalarType::Float && !plan_generator(p, p.generator_f, error)) return false;
+  if (!plan_generator(p, p.model_d, p.generator_d, error)) return false;
+  if (p.scalar == ScalarType::Float && !plan_generator(p, p.model_f, p.generator_f, error)) return false;
   plan = p;
   return true;
 }

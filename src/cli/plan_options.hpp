@@ -54,7 +54,8 @@ struct SampleGrid {
 };
 
 /// A validated move. The double generator is always planned; the float one only when
-/// scalar == Float (its parameters are then also validated as floats).
+/// scalar == Float (its model is then also made in float). The models are made once, by the
+/// core (Model::make), and every feed-forward of the plan shares them.
 struct Plan {
   Generatord::Boundary from{};
   Generatord::Boundary to{};
@@ -64,10 +65,12 @@ struct Plan {
   double hold{0};
   ScalarType scalar{ScalarType::Double};
   Parameters<double> params{};
+  Model<double> model_d{};  ///< from params (Model::make)
+  Model<float> model_f{};   ///< from params rounded to float (scalar == Float only)
   SampleGrid grid{};  ///< [t1, t2 + hold], both ends included when they fall on the grid
   Generatord generator_d{};
   Generatorf generator_f{};
-  PlanSequence sequence{};  ///< via points: sample with sample_plan() (plan_limits.hpp)
+  PlanSequence sequence{};  ///< via points (replaces the generators when active; see with_feedforward)
   std::string info;         ///< what --min-time/--via chose, for stderr (empty otherwise)
 
   template <class Scalar>
@@ -78,6 +81,27 @@ struct Plan {
       return generator_d;
   }
 };
+
+/// Calls f(ff) with the plan's feed-forward in Scalar (a FeedForward: the via-point sequence
+/// when there is one, else the generator) and returns what f returns. Every command samples
+/// a plan through this one path.
+template <class Scalar, class F>
+auto with_feedforward(const Plan& plan, F&& f) {
+  if (plan.sequence.active) {
+    if constexpr (std::is_same_v<Scalar, float>)
+      return f(plan.sequence.f);
+    else
+      return f(plan.sequence.d);
+  }
+  return f(plan.generator<Scalar>());
+}
+
+/// The same in the plan's own arithmetic (--scalar).
+template <class F>
+auto with_plan_feedforward(const Plan& plan, F&& f) {
+  if (plan.scalar == ScalarType::Float) return with_feedforward<float>(plan, f);
+  return with_feedforward<double>(plan, f);
+}
 
 /// Parses and validates `o` into `plan`. Returns false with a message naming the option,
 /// parameter field or file line at fault.

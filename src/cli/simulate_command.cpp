@@ -152,17 +152,8 @@ bool resolve(const SimulateCommand& cmd, Setup& s, std::string& error) {
 
 sim::Input make_input(const Setup& s) {
   if (!s.feedforward) return sim::zero_voltage();
-  if (s.plan.sequence.active) return sequence_feedforward_input(s.plan);
-  sim::Input in = sim::feedforward_input(s.plan.generator_d);
-  if (s.plan.scalar == ScalarType::Float) {
-    // The firmware's float feed-forward drives the plant (breakpoints from the double plan).
-    const Generatorf g = s.plan.generator_f;
-    in.value = [g](double t) {
-      Sample<float> f{};
-      g.sample(static_cast<float>(t), f);
-      return static_cast<double>(f.x.voltage);
-    };
-  }
+  // In the plan's arithmetic: a float plan drives the plant with the firmware's feed-forward.
+  sim::Input in = with_plan_feedforward(s.plan, [](const auto& ff) { return sim::feedforward_input(ff); });
   if (s.zoh) return sim::zero_order_hold(std::move(in), s.plan.t1, 1.0 / s.plan.rate, s.t_end);
   return in;
 }

@@ -37,54 +37,10 @@ Input zero_order_hold(Input in, double t0, double period, double t_end) {
   return out;
 }
 
-namespace {
-double planned_theta_dot(const Generatord& g, double t) {
-  Sample<double> s;
-  g.sample(t, s);
-  return s.x.theta_dot;
-}
-int sign(double v) { return (v > 0) - (v < 0); }
-}  // namespace
-
 std::vector<double> theta_dot_sign_changes(const Generatord& generator) {
-  // A fine grid finds the sign changes; bisection on the computed sign then places each one
-  // where the feed-forward's Coulomb term actually switches (to adjacent doubles).
-  constexpr int kGrid = 4096;
-  const double t1 = generator.polynomial().t1(), t2 = generator.polynomial().t2();
   std::vector<double> out;
-  double last_t = t1;
-  int last_sign = 0;
-  for (int k = 1; k < kGrid; ++k) {
-    const double t = t1 + (t2 - t1) * k / kGrid;
-    const int s = sign(planned_theta_dot(generator, t));
-    if (s == 0) continue;
-    if (last_sign != 0 && s != last_sign) {
-      double lo = last_t, hi = t;  // sign(lo) == last_sign, sign(hi) != last_sign
-      for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi) break;
-        (sign(planned_theta_dot(generator, mid)) == last_sign ? lo : hi) = mid;
-      }
-      out.push_back(hi);
-    }
-    last_sign = s;
-    last_t = t;
-  }
+  for_each_sign_change(generator, [&out](double t, int) { out.push_back(t); });
   return out;
-}
-
-Input feedforward_input(const Generatord& generator, InputKind kind) {
-  Input in;
-  in.kind = kind;
-  in.value = [generator, kind](double t) {
-    Sample<double> s;
-    generator.sample(t, s);
-    return kind == InputKind::Voltage ? s.x.voltage : s.x.torque;
-  };
-  in.breakpoints.push_back(generator.polynomial().t1());
-  for (double t : theta_dot_sign_changes(generator)) in.breakpoints.push_back(t);
-  in.breakpoints.push_back(generator.polynomial().t2());
-  return in;
 }
 
 }  // namespace flatarm::sim

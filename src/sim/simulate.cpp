@@ -347,11 +347,12 @@ Simulation simulate(const Parameters<double>& plant, const Input& input, const P
                     double t_end, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   Simulation out;
-  const ParamCheck check = validate(plant);
+  const Status check = validate(plant);
   if (!check.ok()) {
     out.error =
         SimError{ErrorCode::InvalidParameter,
-                 std::string("plant parameter ") + field_name(check.field) + " " + describe(check.error)};
+                 std::string("plant parameter ") + field_name(check.field) + " " + describe(check.result),
+                 0, check};
     return out;
   }
   if (std::string why = check_inputs(input, x0, t0, t_end, options); !why.empty()) {

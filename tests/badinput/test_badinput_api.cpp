@@ -44,17 +44,17 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
   struct Bad {
     Field field;
     S value;
-    ParamError error;
+    Result error;
   };
   const Bad bad[] = {
-      {Field::m, S(-0.4), ParamError::NotPositive},    {Field::Ks, S(0), ParamError::NotPositive},
-      {Field::h, inf, ParamError::NotFinite},          {Field::Km, nan, ParamError::NotFinite},
-      {Field::Kg, S(-0.0), ParamError::NotPositive},   {Field::Jh, -inf, ParamError::NotFinite},
-      {Field::JL, S(-1e-30), ParamError::NotPositive}, {Field::Rm, S(0), ParamError::NotPositive},
-      {Field::b, S(-1e-9), ParamError::Negative},      {Field::fc, nan, ParamError::NotFinite},
-      {Field::g, -inf, ParamError::NotFinite},         {Field::eta_g, S(1.0001), ParamError::NotEfficiency},
-      {Field::eta_m, S(0), ParamError::NotEfficiency}, {Field::vmax, S(0), ParamError::NotPositive},
-      {Field::imax, S(-3), ParamError::NotPositive},
+      {Field::m, S(-0.4), Result::ParameterNotPositive},    {Field::Ks, S(0), Result::ParameterNotPositive},
+      {Field::h, inf, Result::ParameterNotFinite},          {Field::Km, nan, Result::ParameterNotFinite},
+      {Field::Kg, S(-0.0), Result::ParameterNotPositive},   {Field::Jh, -inf, Result::ParameterNotFinite},
+      {Field::JL, S(-1e-30), Result::ParameterNotPositive}, {Field::Rm, S(0), Result::ParameterNotPositive},
+      {Field::b, S(-1e-9), Result::ParameterNegative},      {Field::fc, nan, Result::ParameterNotFinite},
+      {Field::g, -inf, Result::ParameterNotFinite},         {Field::eta_g, S(1.0001), Result::ParameterNotEfficiency},
+      {Field::eta_m, S(0), Result::ParameterNotEfficiency}, {Field::vmax, S(0), Result::ParameterNotPositive},
+      {Field::imax, S(-3), Result::ParameterNotPositive},
   };
   for (const auto& c : bad) {
     SCOPED_TRACE(field_name(c.field));
@@ -62,9 +62,9 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
     field_ref(p, c.field) = c.value;
     Generator<S> g = planned<S>();
     const Status st = g.plan_rest_to_rest(p, S(0), S(0.06), S(0), S(1));
-    EXPECT_EQ(st.result, Result::InvalidParameter);
-    EXPECT_EQ(st.param.field, c.field);
-    EXPECT_EQ(st.param.error, c.error);
+    EXPECT_EQ(st.result, c.error);
+    EXPECT_EQ(st.field, c.field);
+    EXPECT_TRUE(is_parameter_error(st.result));
     EXPECT_FALSE(st.ok());
     expect_unchanged(g);
   }

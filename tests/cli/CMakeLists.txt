@@ -9,7 +9,7 @@ add_library(flatarm_cli_test_support INTERFACE)
 target_include_directories(flatarm_cli_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flatarm_cli_test_support INTERFACE flatarm_cli_lib flatarm_test_support)
 
-add_executable(test_cli test_plan.cpp test_params.cpp test_errors.cpp)
+add_executable(test_cli test_plan.cpp test_params.cpp test_errors.cpp test_range.cpp)
 target_link_libraries(test_cli PRIVATE flatarm_cli_test_support)
 gtest_discover_tests(test_cli PROPERTIES LABELS cli)
 

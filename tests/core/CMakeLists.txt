@@ -1,4 +1,4 @@
-foreach(_name polynomial inverse generator)
+foreach(_name polynomial inverse generator status)
   add_executable(test_${_name} test_${_name}.cpp)
   target_link_libraries(test_${_name} PRIVATE flatarm_test_support)
   if(_name STREQUAL "generator")

@@ -46,31 +46,31 @@ TYPED_TEST(GeneratorTest, InvalidParametersAreNamedAndLeaveThePlanUnchanged) {
   struct Case {
     Field field;
     S value;
-    ParamError error;
+    Result error;
   };
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const Case cases[] = {
-      {Field::m, S(0), ParamError::NotPositive},
-      {Field::Ks, S(-1), ParamError::NotPositive},
-      {Field::Km, S(0), ParamError::NotPositive},
-      {Field::Kg, S(-70), ParamError::NotPositive},
-      {Field::Jh, S(0), ParamError::NotPositive},
-      {Field::JL, S(0), ParamError::NotPositive},
-      {Field::Rm, S(0), ParamError::NotPositive},
-      {Field::b, S(-0.1), ParamError::Negative},
-      {Field::fc, S(-1), ParamError::Negative},
-      {Field::g, nan, ParamError::NotFinite},
-      {Field::h, std::numeric_limits<S>::infinity(), ParamError::NotFinite},
-      {Field::eta_g, S(1.5), ParamError::NotEfficiency},
-      {Field::eta_m, S(0), ParamError::NotEfficiency},
+      {Field::m, S(0), Result::ParameterNotPositive},
+      {Field::Ks, S(-1), Result::ParameterNotPositive},
+      {Field::Km, S(0), Result::ParameterNotPositive},
+      {Field::Kg, S(-70), Result::ParameterNotPositive},
+      {Field::Jh, S(0), Result::ParameterNotPositive},
+      {Field::JL, S(0), Result::ParameterNotPositive},
+      {Field::Rm, S(0), Result::ParameterNotPositive},
+      {Field::b, S(-0.1), Result::ParameterNegative},
+      {Field::fc, S(-1), Result::ParameterNegative},
+      {Field::g, nan, Result::ParameterNotFinite},
+      {Field::h, std::numeric_limits<S>::infinity(), Result::ParameterNotFinite},
+      {Field::eta_g, S(1.5), Result::ParameterNotEfficiency},
+      {Field::eta_m, S(0), Result::ParameterNotEfficiency},
   };
   for (const Case& c : cases) {
     Parameters<S> p = Parameters<S>::table1();
     field_ref(p, c.field) = c.value;
     const Status st = gen.plan_rest_to_rest(p, S(0), S(1), S(0), S(2));
-    EXPECT_EQ(st.result, Result::InvalidParameter) << field_name(c.field);
-    EXPECT_EQ(st.param.field, c.field) << field_name(c.field);
-    EXPECT_EQ(st.param.error, c.error) << field_name(c.field);
+    EXPECT_EQ(st.result, c.error) << field_name(c.field);
+    EXPECT_EQ(st.field, c.field) << field_name(c.field);
+    EXPECT_TRUE(is_parameter_error(st.result));
     EXPECT_EQ(gen.polynomial().t2(), S(1));
     EXPECT_EQ(gen.polynomial().end_jet()[0], S(0.06));
   }

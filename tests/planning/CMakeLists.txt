@@ -1,5 +1,5 @@
 # Limit-aware planning: minimum time under limits, replanning, via-point sequences.
-foreach(_name min_time cell_bound replan sequence)
+foreach(_name min_time cell_bound replan sequence trajectories)
   add_executable(test_planning_${_name} test_${_name}.cpp)
   target_link_libraries(test_planning_${_name} PRIVATE flatarm_test_support flatarm_alloc_counter)
   gtest_discover_tests(test_planning_${_name} PROPERTIES LABELS planning)

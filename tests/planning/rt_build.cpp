@@ -11,7 +11,7 @@ int main() {
   const MinTime<double> mt = min_time_rest_to_rest(p, 0.0, 0.06, lim);
   Generatord gen;
   if (!mt.ok() || !gen.plan_rest_to_rest(p, 0.0, 0.06, 0.0, mt.duration).ok()) return 1;
-  if (!replan_to_rest(gen, p, 0.5 * mt.duration, 0.1, mt.duration * 2).ok()) return 2;
+  if (!replan_to_rest(gen, 0.5 * mt.duration, 0.1, mt.duration * 2).ok()) return 2;
   Sequence<float, 4> seq;
   const Via<float> via[2] = {{0.1f, 1.0f}, {0.0f, 2.0f}};
   if (!seq.plan(Parameters<float>::table1(), 0.0f, 0.0f, via, 2).ok()) return 3;

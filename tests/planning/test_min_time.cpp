@@ -75,7 +75,7 @@ TEST(MinTime, MovingBoundariesToo) {
     a[2] = test::uniform<double>(g, -5, 5);
     const Limits<double> lim{24, kInf, kInf, kInf};
     const MinTime<double> mt = min_time<double>(Parameters<double>::table1(), a, b, lim);
-    if (mt.status == MinTimeStatus::InfeasibleAtBoundary) continue;  // e.g. a[2] needs > 24 V at t1
+    if (mt.status.result == Result::InfeasibleAtBoundary) continue;  // e.g. a[2] needs > 24 V at t1
     ASSERT_TRUE(mt.ok()) << describe(mt.status) << " case " << c;
     Generatord gen;
     ASSERT_TRUE(gen.plan(Parameters<double>::table1(), a, b, 0.0, mt.duration).ok());
@@ -120,7 +120,7 @@ TEST(MinTime, VoltageBelowTheHoldingNeedIsInfeasible) {
   Limits<double> lim{};
   lim.voltage = 8;
   const MinTime<double> mt = min_time_rest_to_rest(p, 0.0, 1.0, lim);
-  EXPECT_EQ(mt.status, MinTimeStatus::InfeasibleInRange);
+  EXPECT_EQ(mt.status.result, Result::InfeasibleInRange);
   EXPECT_EQ(mt.limiting, Quantity::Voltage);
   const double need = p.Rm / (p.Kg * p.Km) * (p.fc + std::fabs(p.m * p.g * p.h) * std::sin(1.0));
   // The least violation over the scan is the slow move's: the static need at y = 1.
@@ -132,7 +132,7 @@ TEST(MinTime, TheUpm1503CurrentLimitCannotOvercomeCoulombFriction) {
   // fc / (Kg Km) = 3.23 A > imax = 3 A with Table 1 and eta = 1.
   const Parameters<double> p = Parameters<double>::table1();
   const MinTime<double> mt = min_time_rest_to_rest(p, 0.0, 0.06, Limits<double>::amplifier(p));
-  EXPECT_EQ(mt.status, MinTimeStatus::InfeasibleInRange);
+  EXPECT_EQ(mt.status.result, Result::InfeasibleInRange);
   EXPECT_EQ(mt.limiting, Quantity::Current);
 }
 
@@ -141,7 +141,7 @@ TEST(MinTime, StaticViolationAtAnEndpointIsReportedAsSuch) {
   Limits<double> lim{};
   lim.deflection = 0.1;
   const MinTime<double> mt = min_time_rest_to_rest(Parameters<double>::table1(), 0.0, 1.2, lim);
-  EXPECT_EQ(mt.status, MinTimeStatus::InfeasibleAtBoundary);
+  EXPECT_EQ(mt.status.result, Result::InfeasibleAtBoundary);
   EXPECT_EQ(mt.limiting, Quantity::Deflection);
   EXPECT_NEAR(mt.ratio, 0.403 * 9.81 * 0.06 * std::sin(1.2) / 1.61 / 0.1, 1e-9);
 }
@@ -150,17 +150,19 @@ TEST(MinTime, InvalidInputsAreRejected) {
   const Parameters<double> p = Parameters<double>::table1();
   Limits<double> lim{};
   lim.voltage = -1;
-  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, 1.0, lim).status, MinTimeStatus::InvalidLimits);
+  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, 1.0, lim).status.result, Result::InvalidLimits);
   lim.voltage = std::nan("");
-  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, 1.0, lim).status, MinTimeStatus::InvalidLimits);
+  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, 1.0, lim).status.result, Result::InvalidLimits);
   lim.voltage = 15;
-  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, std::nan(""), lim).status, MinTimeStatus::NonFiniteBoundary);
+  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, std::nan(""), lim).status.result, Result::NonFiniteBoundary);
   Parameters<double> bad = p;
   bad.Ks = 0;
-  EXPECT_EQ(min_time_rest_to_rest(bad, 0.0, 1.0, lim).status, MinTimeStatus::InvalidParameter);
+  const Status st = min_time_rest_to_rest(bad, 0.0, 1.0, lim).status;
+  EXPECT_EQ(st.result, Result::ParameterNotPositive);
+  EXPECT_EQ(st.field, Field::Ks);
   MinTimeOptions opt{};
   opt.ratio = 1;
-  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, 1.0, lim, opt).status, MinTimeStatus::InvalidOptions);
+  EXPECT_EQ(min_time_rest_to_rest(p, 0.0, 1.0, lim, opt).status.result, Result::InvalidOptions);
 }
 
 TEST(MinTime, ShorterThanTheSearchRangeIsReportedAsTheRangeStart) {

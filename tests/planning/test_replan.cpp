@@ -31,7 +31,7 @@ TYPED_TEST(ReplanTest, JetIsContinuousAtTheSwitchAndTheNewTargetIsReached) {
     BoundaryJet<S, 4> target = at_rest<S, 4>(test::uniform<S>(g, -1, 1));
     if (c % 2) target[1] = test::uniform<S>(g, -0.5, 0.5);  // arrive moving
     const S t_end = t_r + test::uniform<S>(g, 0.2, 2);
-    ASSERT_TRUE(replan(gen, p, t_r, target, t_end).ok());
+    ASSERT_TRUE(replan(gen, t_r, target, t_end).ok());
     gen.sample(t_r, after);
     // Each derivative to a few ulp of its own scale (the build divides and multiplies by T^r).
     for (int k = 0; k <= kJetOrder; ++k)
@@ -53,7 +53,7 @@ TYPED_TEST(ReplanTest, AJumpIsOnlyInTheFifthDerivative) {
   Generator<S> old_plan, gen;
   ASSERT_TRUE(old_plan.plan_rest_to_rest(p, S(0), S(1), S(0), S(1)).ok());
   gen = old_plan;
-  ASSERT_TRUE(replan_to_rest(gen, p, S(0.4), S(-0.5), S(1.4)).ok());
+  ASSERT_TRUE(replan_to_rest(gen, S(0.4), S(-0.5), S(1.4)).ok());
   Jet<S> a{}, b{};
   const S h = S(1e-2);
   old_plan.polynomial().evaluate(S(0.4) + h, a);
@@ -68,8 +68,8 @@ TYPED_TEST(ReplanTest, RejectsBadTimesAndLeavesThePlan) {
   const Parameters<S> p = Parameters<S>::table1();
   Generator<S> gen;
   ASSERT_TRUE(gen.plan_rest_to_rest(p, S(0), S(1), S(0), S(1)).ok());
-  EXPECT_EQ(replan_to_rest(gen, p, S(0.5), S(2), S(0.5)).result, Result::EmptyInterval);
-  EXPECT_EQ(replan_to_rest(gen, p, std::numeric_limits<S>::quiet_NaN(), S(2), S(3)).result,
+  EXPECT_EQ(replan_to_rest(gen, S(0.5), S(2), S(0.5)).result, Result::EmptyInterval);
+  EXPECT_EQ(replan_to_rest(gen, std::numeric_limits<S>::quiet_NaN(), S(2), S(3)).result,
             Result::NonFiniteTime);
   EXPECT_EQ(gen.polynomial().t2(), S(1));
 }
@@ -84,7 +84,7 @@ TYPED_TEST(ReplanTest, NeverAllocates) {
   S t = S(0);
   for (int i = 0; i < 200; ++i) {
     t += S(0.01);
-    (void)replan_to_rest(gen, p, t, S(i % 2 ? 1 : -1), t + S(1));
+    (void)replan_to_rest(gen, t, S(i % 2 ? 1 : -1), t + S(1));
     gen.sample(t + S(0.005), s);
   }
   EXPECT_EQ(test::allocations() - before, 0);

@@ -76,9 +76,9 @@ TEST(Sequence, MinimumTimeSegmentsMeetTheLimitsOverTheWholeSequence) {
   Limits<double> lim{};
   lim.voltage = 15;
   Via<double> via[4] = {{0.06, NAN}, {1.0, NAN}, {0.5, 5.0}, {-0.5, NAN}};
-  int failed = 0;
-  ASSERT_EQ(fill_min_times(p, lim, 0.0, 1.0, via, 4, failed), MinTimeStatus::Ok);
-  EXPECT_EQ(failed, -1);
+  const Status filled = fill_min_times(p, lim, 0.0, 1.0, via, 4);
+  ASSERT_TRUE(filled.ok());
+  EXPECT_EQ(filled.segment, -1);
   EXPECT_NEAR(via[0].t - 1.0, min_time_rest_to_rest(p, 0.0, 0.06, lim).duration, 1e-12);
   EXPECT_EQ(via[2].t, 5.0);  // given times are kept
   Sequence<double, 4> seq;
@@ -90,8 +90,9 @@ TEST(Sequence, MinimumTimeSegmentsMeetTheLimitsOverTheWholeSequence) {
   // An impossible limit names the segment.
   lim.voltage = 8;
   Via<double> more[2] = {{0.0, 2.0}, {1.0, NAN}};
-  EXPECT_EQ(fill_min_times(p, lim, 0.0, 0.0, more, 2, failed), MinTimeStatus::InfeasibleInRange);
-  EXPECT_EQ(failed, 1);
+  const Status failed = fill_min_times(p, lim, 0.0, 0.0, more, 2);
+  EXPECT_EQ(failed.result, Result::InfeasibleInRange);
+  EXPECT_EQ(failed.segment, 1);
 }
 
 TYPED_TEST(SequenceTest, ErrorsAreReportedAndLeaveTheSequence) {
@@ -101,16 +102,15 @@ TYPED_TEST(SequenceTest, ErrorsAreReportedAndLeaveTheSequence) {
   const Via<S> ok[2] = {{S(1), S(1)}, {S(0), S(2)}};
   ASSERT_TRUE(seq.plan(p, S(0), S(0), ok, 2).ok());
   const Via<S> three[3] = {{S(1), S(1)}, {S(0), S(2)}, {S(1), S(3)}};
-  EXPECT_EQ(seq.plan(p, S(0), S(0), three, 3).error, SequenceError::TooManySegments);
-  EXPECT_EQ(seq.plan(p, S(0), S(0), three, 0).error, SequenceError::NoSegments);
+  EXPECT_EQ(seq.plan(p, S(0), S(0), three, 3).result, Result::TooManySegments);
+  EXPECT_EQ(seq.plan(p, S(0), S(0), three, 0).result, Result::NoSegments);
   const Via<S> untimed[2] = {{S(1), S(1)}, {S(0), std::numeric_limits<S>::quiet_NaN()}};
-  const SequenceStatus m = seq.plan(p, S(0), S(0), untimed, 2);
-  EXPECT_EQ(m.error, SequenceError::MissingTime);
+  const Status m = seq.plan(p, S(0), S(0), untimed, 2);
+  EXPECT_EQ(m.result, Result::MissingTime);
   EXPECT_EQ(m.segment, 1);
   const Via<S> backwards[2] = {{S(1), S(1)}, {S(0), S(0.5)}};
-  const SequenceStatus b = seq.plan(p, S(0), S(0), backwards, 2);
-  EXPECT_EQ(b.error, SequenceError::Segment);
-  EXPECT_EQ(b.status.result, Result::EmptyInterval);
+  const Status b = seq.plan(p, S(0), S(0), backwards, 2);
+  EXPECT_EQ(b.result, Result::EmptyInterval);
   EXPECT_EQ(b.segment, 1);
   EXPECT_EQ(seq.t_end(), S(2));
 }

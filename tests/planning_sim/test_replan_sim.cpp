@@ -78,7 +78,7 @@ TEST(ReplanInThePlant, TracksAcrossTheSwitchTo1e9Rad) {
     sw.t_r = 0.4;
     ASSERT_TRUE(sw.before.plan_rest_to_rest(p, 0.0, 1.0, 0.0, 1.0).ok());
     sw.after = sw.before;
-    ASSERT_TRUE(replan_to_rest(sw.after, p, sw.t_r, c.target, c.t_end).ok());
+    ASSERT_TRUE(replan_to_rest(sw.after, sw.t_r, c.target, c.t_end).ok());
     double around = 0;
     const double worst = max_tracking_error(sw, c.t_end + 0.5, around);
     EXPECT_LE(around, 1e-9) << "target " << c.target;

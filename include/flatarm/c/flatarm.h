@@ -29,13 +29,15 @@ extern "C" {
 /* The flat output and its derivatives up to order 4 in a sample. */
 #define FLATARM_JET_SIZE 5
 
-/* Mirrors flatarm::Result, plus FLATARM_NULL_ARGUMENT for the C-only failure. */
+/* The planning results of flatarm::Result, grouped, plus FLATARM_NULL_ARGUMENT (C only). */
 typedef enum flatarm_result {
   FLATARM_OK = 0,
   FLATARM_INVALID_PARAMETER = 1,  /* see flatarm_param_check */
   FLATARM_NONFINITE_BOUNDARY = 2, /* a boundary condition is NaN or infinite */
   FLATARM_NONFINITE_TIME = 3,     /* t1 or t2 is NaN or infinite */
   FLATARM_EMPTY_INTERVAL = 4,     /* t2 <= t1 */
+  FLATARM_OUT_OF_RANGE = 5,       /* valid inputs, but a derived quantity (m g h, 1/Ks, the motor
+                                     gains, the polynomial, the voltage) overflows or underflows */
   FLATARM_NULL_ARGUMENT = 100     /* a required pointer is NULL */
 } flatarm_result;
 
@@ -67,7 +69,8 @@ typedef enum flatarm_field {
   FLATARM_FIELD_NONE
 } flatarm_field;
 
-/* Mirrors flatarm::ParamError. */
+/* The parameter results of flatarm::Result (same values: FLATARM_PARAM_NOT_FINITE is
+   flatarm::Result::ParameterNotFinite, ...). */
 typedef enum flatarm_param_error {
   FLATARM_PARAM_OK = 0,
   FLATARM_PARAM_NOT_FINITE,

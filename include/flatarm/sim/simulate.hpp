@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "flatarm/parameters.hpp"
+#include "flatarm/status.hpp"
 #include "flatarm/sim/input.hpp"
 #include "flatarm/sim/options.hpp"
 #include "flatarm/sim/state.hpp"
@@ -51,7 +52,22 @@ struct SimError {
   ErrorCode code{ErrorCode::SolverFailure};
   std::string message;  ///< what failed, at what time; CVODE's own message when it has one
   int cvode_flag{0};    ///< the SUNDIALS return flag when there is one
+  Status param{};       ///< InvalidParameter: the core's Status (result and field)
 };
+
+/// The core's vocabulary (status.hpp) for a simulator error.
+inline Status to_status(const SimError& e) noexcept {
+  switch (e.code) {
+    case ErrorCode::InvalidParameter: return e.param;
+    case ErrorCode::InvalidInput: return {Result::InvalidInput};
+    case ErrorCode::InputNotFinite: return {Result::InputNotFinite};
+    case ErrorCode::InputFailed: return {Result::InputFailed};
+    case ErrorCode::SolverFailure: return {Result::SolverFailure};
+    case ErrorCode::TooManySteps: return {Result::TooManySteps};
+    case ErrorCode::TooManySwitches: return {Result::TooManySwitches};
+  }
+  return {Result::SolverFailure};
+}
 
 /// Samples at the output times (up to the failure when there is one), statistics, error.
 struct Simulation {
