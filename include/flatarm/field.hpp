@@ -13,25 +13,25 @@
 
 /// X(name, default, unit, description, rule): the physical parameters (Parameters), in the
 /// order of the C structs and of `flatarm params`.
-#define FLATARM_PARAMETER_FIELDS(X)                                                \
-  X(m, 0.403, "kg", "link mass", Positive)                                         \
-  X(Ks, 1.61, "N m/rad", "joint stiffness", Positive)                              \
-  X(h, 0.06, "m", "height of the link's centre of mass", Finite)                   \
-  X(Km, 0.00767, "V s/rad", "motor constant", Positive)                            \
-  X(Kg, 70, "-", "gear ratio", Positive)                                           \
-  X(Jh, 0.0021, "kg m^2", "hub inertia", Positive)                                 \
-  X(JL, 0.0059, "kg m^2", "link inertia", Positive)                                \
-  X(Rm, 2.6, "ohm", "motor resistance", Positive)                                  \
-  X(b, 0.175, "N m s/rad", "viscous friction coefficient", NonNegative)            \
-  X(fc, 1.734, "N m", "Coulomb friction coefficient", NonNegative)                 \
-  X(g, -9.81, "m/s^2", "gravity (negative: y = 0 hangs down)", Finite)             \
-  X(eta_g, 1, "-", "gearbox efficiency", Efficiency)                               \
+#define FLATARM_PARAMETER_FIELDS(X)                                     \
+  X(m, 0.403, "kg", "link mass", Positive)                              \
+  X(Ks, 1.61, "N m/rad", "joint stiffness", Positive)                   \
+  X(h, 0.06, "m", "height of the link's centre of mass", Finite)        \
+  X(Km, 0.00767, "V s/rad", "motor constant", Positive)                 \
+  X(Kg, 70, "-", "gear ratio", Positive)                                \
+  X(Jh, 0.0021, "kg m^2", "hub inertia", Positive)                      \
+  X(JL, 0.0059, "kg m^2", "link inertia", Positive)                     \
+  X(Rm, 2.6, "ohm", "motor resistance", Positive)                       \
+  X(b, 0.175, "N m s/rad", "viscous friction coefficient", NonNegative) \
+  X(fc, 1.734, "N m", "Coulomb friction coefficient", NonNegative)      \
+  X(g, -9.81, "m/s^2", "gravity (negative: y = 0 hangs down)", Finite)  \
+  X(eta_g, 1, "-", "gearbox efficiency", Efficiency)                    \
   X(eta_m, 1, "-", "motor efficiency", Efficiency)
 
 /// The amplifier's limits (Amplifier; Quanser UPM-1503): not physics, but read from the same
 /// files and keys, so they share the table.
-#define FLATARM_AMPLIFIER_FIELDS(X)                                 \
-  X(vmax, 15, "V", "amplifier voltage limit", Positive)             \
+#define FLATARM_AMPLIFIER_FIELDS(X)                     \
+  X(vmax, 15, "V", "amplifier voltage limit", Positive) \
   X(imax, 3, "A", "amplifier current limit", Positive)
 
 namespace flatarm {

@@ -26,7 +26,8 @@ using Sample = BasicSample<Scalar, Jet<Scalar>, MotionState<Scalar>>;
 /// the actual inverse, so finite bounds mean a finite feed-forward (the bound overestimates by
 /// a modest factor: only moves within that factor of the range are refused).
 template <class Scalar, int N>
-constexpr Result feedforward_range(const Model<Scalar>& md, const BoundaryPolynomial<Scalar, N>& poly) noexcept {
+constexpr Result feedforward_range(const Model<Scalar>& md,
+                                   const BoundaryPolynomial<Scalar, N>& poly) noexcept {
   constexpr const auto& pc = detail::kPlanConstants<Scalar, N>;
   constexpr int deg = BoundaryPolynomial<Scalar, N>::kDegree;
   const auto& c = poly.coefficients();
@@ -79,7 +80,8 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
   }
 
   /// The same with a model made before (Model::make): replanning keeps the model this way.
-  Status plan(const Model<Scalar>& md, const Boundary& from, const Boundary& to, Scalar t1, Scalar t2) noexcept {
+  Status plan(const Model<Scalar>& md, const Boundary& from, const Boundary& to, Scalar t1,
+              Scalar t2) noexcept {
     Polynomial poly{};
     const Status st = build(md, poly, from, to, t1, t2);
     if (!st.ok()) return st;

@@ -72,12 +72,14 @@ struct Model {
     if (!(probe == Scalar(0)) || (gravity && (md.mgh == Scalar(0) || md.alpha_per_sin == Scalar(0))) ||
         md.inv_Ks == Scalar(0) || md.alpha_per_yddot == Scalar(0) || md.k_emf == Scalar(0) ||
         md.amps_per_nm == Scalar(0) || md.volts_per_nm == Scalar(0)) {
-      if (!std::isfinite(md.mgh) || (gravity && md.mgh == Scalar(0))) return {Result::GravityTorqueOutOfRange};
+      if (!std::isfinite(md.mgh) || (gravity && md.mgh == Scalar(0)))
+        return {Result::GravityTorqueOutOfRange};
       if (!std::isfinite(md.inv_Ks) || md.inv_Ks == Scalar(0)) return {Result::ComplianceOutOfRange};
       if (!std::isfinite(md.k_emf) || !std::isfinite(md.amps_per_nm) || md.k_emf == Scalar(0) ||
           md.amps_per_nm == Scalar(0))
         return {Result::MotorGainOutOfRange};
-      if (!std::isfinite(md.volts_per_nm) || md.volts_per_nm == Scalar(0)) return {Result::VoltageGainOutOfRange};
+      if (!std::isfinite(md.volts_per_nm) || md.volts_per_nm == Scalar(0))
+        return {Result::VoltageGainOutOfRange};
       return {Result::DeflectionGainOutOfRange};
     }
     out = md;

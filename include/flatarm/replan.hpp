@@ -79,8 +79,8 @@ using Replanned = FeedForward<ReplannedPolynomial<Scalar>, Model<Scalar>>;
 /// The feed-forward of `running` switched at t_r to reach `to` at t_end, into `out`, with
 /// running's model. On failure `out` is unchanged.
 template <class Scalar>
-Status replan(const Generator<Scalar, kJetOrder>& running, Scalar t_r, const BoundaryJet<Scalar, kJetOrder>& to,
-              Scalar t_end, Replanned<Scalar>& out) noexcept {
+Status replan(const Generator<Scalar, kJetOrder>& running, Scalar t_r,
+              const BoundaryJet<Scalar, kJetOrder>& to, Scalar t_end, Replanned<Scalar>& out) noexcept {
   ReplannedPolynomial<Scalar> traj{};
   const Status st = traj.build(running.model(), running.polynomial(), t_r, to, t_end);
   if (st.ok()) out = Replanned<Scalar>(traj, running.model());

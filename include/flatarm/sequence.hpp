@@ -98,7 +98,8 @@ class PiecewisePolynomial {
     }
     Phase phase = segs_[lo].evaluate(t, out);
     // Before/After only outside the whole sequence (a segment's own phase says less).
-    if ((phase == Phase::Before && lo > 0) || (phase == Phase::After && lo < count_ - 1)) phase = Phase::Moving;
+    if ((phase == Phase::Before && lo > 0) || (phase == Phase::After && lo < count_ - 1))
+      phase = Phase::Moving;
     return phase;
   }
 

@@ -94,11 +94,14 @@ constexpr const char* describe(Result r) noexcept {
     case Result::DeflectionGainOutOfRange: return "m g h/Ks or JL/Ks is out of range (overflow or underflow)";
     case Result::MotorGainOutOfRange:
       return "Kg Km or 1/(eta_g eta_m Kg Km) is out of range (overflow or underflow)";
-    case Result::VoltageGainOutOfRange: return "Rm/(eta_g eta_m Kg Km) is out of range (overflow or underflow)";
+    case Result::VoltageGainOutOfRange:
+      return "Rm/(eta_g eta_m Kg Km) is out of range (overflow or underflow)";
     case Result::PolynomialOutOfRange:
-      return "the polynomial's derivative tables y^(r) (t2 - t1)^r overflow (boundary derivatives or duration "
+      return "the polynomial's derivative tables y^(r) (t2 - t1)^r overflow (boundary derivatives or "
+             "duration "
              "out of range)";
-    case Result::FeedForwardOutOfRange: return "the feed-forward torque, current or voltage of the move overflows";
+    case Result::FeedForwardOutOfRange:
+      return "the feed-forward torque, current or voltage of the move overflows";
     case Result::NonFiniteBoundary: return "boundary condition is not finite";
     case Result::NonFiniteTime: return "t1 or t2 is not finite";
     case Result::EmptyInterval: return "t2 must be greater than t1";

@@ -19,7 +19,8 @@ using flatarm::Result;
 static_assert(FLATARM_PHASE_BEFORE == int(Phase::Before) && FLATARM_PHASE_MOVING == int(Phase::Moving) &&
               FLATARM_PHASE_AFTER == int(Phase::After) &&
               FLATARM_PHASE_INVALID_TIME == int(Phase::InvalidTime));
-static_assert(FLATARM_PARAM_OK == int(Result::Ok) && FLATARM_PARAM_NOT_FINITE == int(Result::ParameterNotFinite) &&
+static_assert(FLATARM_PARAM_OK == int(Result::Ok) &&
+              FLATARM_PARAM_NOT_FINITE == int(Result::ParameterNotFinite) &&
               FLATARM_PARAM_NOT_POSITIVE == int(Result::ParameterNotPositive) &&
               FLATARM_PARAM_NEGATIVE == int(Result::ParameterNegative) &&
               FLATARM_PARAM_NOT_EFFICIENCY == int(Result::ParameterNotEfficiency));

@@ -47,7 +47,8 @@ bool build_sequence(Plan& p, std::vector<Via<double>>& via, std::string& error) 
   if (!st.ok()) {
     error = "cannot plan the sequence: ";
     if (st.segment >= 0 && st.result != Result::MissingTime) {
-      error += "a segment failed to plan: segment " + std::to_string(st.segment + 1) + ": " + describe(st.result);
+      error +=
+          "a segment failed to plan: segment " + std::to_string(st.segment + 1) + ": " + describe(st.result);
       if (st.result == Result::EmptyInterval) error += " (via times must increase from --t1)";
     } else {
       error += describe(st.result);

@@ -67,7 +67,7 @@ struct Plan {
   Parameters<double> params{};
   Model<double> model_d{};  ///< from params (Model::make)
   Model<float> model_f{};   ///< from params rounded to float (scalar == Float only)
-  SampleGrid grid{};  ///< [t1, t2 + hold], both ends included when they fall on the grid
+  SampleGrid grid{};        ///< [t1, t2 + hold], both ends included when they fall on the grid
   Generatord generator_d{};
   Generatorf generator_f{};
   PlanSequence sequence{};  ///< via points (replaces the generators when active; see with_feedforward)

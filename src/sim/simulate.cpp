@@ -349,10 +349,9 @@ Simulation simulate(const Parameters<double>& plant, const Input& input, const P
   Simulation out;
   const Status check = validate(plant);
   if (!check.ok()) {
-    out.error =
-        SimError{ErrorCode::InvalidParameter,
-                 std::string("plant parameter ") + field_name(check.field) + " " + describe(check.result),
-                 0, check};
+    out.error = SimError{
+        ErrorCode::InvalidParameter,
+        std::string("plant parameter ") + field_name(check.field) + " " + describe(check.result), 0, check};
     return out;
   }
   if (std::string why = check_inputs(input, x0, t0, t_end, options); !why.empty()) {

@@ -47,13 +47,20 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
     Result error;
   };
   const Bad bad[] = {
-      {Field::m, S(-0.4), Result::ParameterNotPositive},    {Field::Ks, S(0), Result::ParameterNotPositive},
-      {Field::h, inf, Result::ParameterNotFinite},          {Field::Km, nan, Result::ParameterNotFinite},
-      {Field::Kg, S(-0.0), Result::ParameterNotPositive},   {Field::Jh, -inf, Result::ParameterNotFinite},
-      {Field::JL, S(-1e-30), Result::ParameterNotPositive}, {Field::Rm, S(0), Result::ParameterNotPositive},
-      {Field::b, S(-1e-9), Result::ParameterNegative},      {Field::fc, nan, Result::ParameterNotFinite},
-      {Field::g, -inf, Result::ParameterNotFinite},         {Field::eta_g, S(1.0001), Result::ParameterNotEfficiency},
-      {Field::eta_m, S(0), Result::ParameterNotEfficiency}, {Field::vmax, S(0), Result::ParameterNotPositive},
+      {Field::m, S(-0.4), Result::ParameterNotPositive},
+      {Field::Ks, S(0), Result::ParameterNotPositive},
+      {Field::h, inf, Result::ParameterNotFinite},
+      {Field::Km, nan, Result::ParameterNotFinite},
+      {Field::Kg, S(-0.0), Result::ParameterNotPositive},
+      {Field::Jh, -inf, Result::ParameterNotFinite},
+      {Field::JL, S(-1e-30), Result::ParameterNotPositive},
+      {Field::Rm, S(0), Result::ParameterNotPositive},
+      {Field::b, S(-1e-9), Result::ParameterNegative},
+      {Field::fc, nan, Result::ParameterNotFinite},
+      {Field::g, -inf, Result::ParameterNotFinite},
+      {Field::eta_g, S(1.0001), Result::ParameterNotEfficiency},
+      {Field::eta_m, S(0), Result::ParameterNotEfficiency},
+      {Field::vmax, S(0), Result::ParameterNotPositive},
       {Field::imax, S(-3), Result::ParameterNotPositive},
   };
   for (const auto& c : bad) {

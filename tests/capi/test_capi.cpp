@@ -283,7 +283,8 @@ TEST(CApi, CodesHaveTheCppText) {
   EXPECT_STREQ(flatarm_result_name(FLATARM_OK), describe(Result::Ok));
   EXPECT_STREQ(flatarm_result_name(FLATARM_EMPTY_INTERVAL), describe(Result::EmptyInterval));
   EXPECT_STREQ(flatarm_result_name(FLATARM_NULL_ARGUMENT), "null argument");
-  EXPECT_STREQ(flatarm_param_error_name(FLATARM_PARAM_NOT_EFFICIENCY), describe(Result::ParameterNotEfficiency));
+  EXPECT_STREQ(flatarm_param_error_name(FLATARM_PARAM_NOT_EFFICIENCY),
+               describe(Result::ParameterNotEfficiency));
   EXPECT_STREQ(flatarm_field_name(FLATARM_FIELD_ETA_M), "eta_m");
   EXPECT_STREQ(flatarm_field_name(FLATARM_FIELD_NONE), "none");
 }

@@ -76,8 +76,8 @@ TEST(CliRange, OutOfRangeDerivedQuantitiesAreStatus2AndNamed) {
 
 TEST(CliRange, TheSameMagnitudesPlanWhereTheTypeHoldsThem) {
   // m g h = 1e41 overflows float but not double; the CSV is then all finite numbers.
-  const CliResult r =
-      run_cli({"plan", "--to", "0.06", "--duration", "1", "--rate", "10", "--set", "m=1e30", "--set", "h=1e10"});
+  const CliResult r = run_cli(
+      {"plan", "--to", "0.06", "--duration", "1", "--rate", "10", "--set", "m=1e30", "--set", "h=1e10"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
   EXPECT_EQ(r.out.find("inf"), std::string::npos);

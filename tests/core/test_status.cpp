@@ -59,7 +59,8 @@ TYPED_TEST(FieldTableTest, NamesDefaultsRulesAndMembersRoundTrip) {
     Parameters<S> p = table1;
     field_ref(p, info.field) = S(-1234.5);
     for (const FieldInfo& other : kFields)
-      EXPECT_EQ(field_value(p, other.field), other.field == info.field ? S(-1234.5) : field_value(table1, other.field));
+      EXPECT_EQ(field_value(p, other.field),
+                other.field == info.field ? S(-1234.5) : field_value(table1, other.field));
     // cast() carries every field.
     const Parameters<double> d = p.template cast<double>();
     for (const FieldInfo& other : kFields)
@@ -115,7 +116,8 @@ std::vector<RangeCase<S>> range_cases() {
       {"Kg Km overflows", Field::Kg, k, Field::Km, k, S(0.06), S(1), Result::MotorGainOutOfRange},
       {"eta_g eta_m Kg Km underflows", Field::eta_g, dbl ? S(1e-200) : S(1e-30), Field::eta_m,
        dbl ? S(1e-200) : S(1e-30), S(0.06), S(1), Result::MotorGainOutOfRange},
-      {"Rm/(Kg Km) overflows", Field::Rm, huge, Field::none, S(0), S(0.06), S(1), Result::VoltageGainOutOfRange},
+      {"Rm/(Kg Km) overflows", Field::Rm, huge, Field::none, S(0), S(0.06), S(1),
+       Result::VoltageGainOutOfRange},
       {"polynomial overflows", Field::none, S(0), Field::none, S(0), huge / S(10), S(1),
        Result::PolynomialOutOfRange},
       {"voltage overflows", Field::Jh, huge, Field::none, S(0), S(1), S(1), Result::FeedForwardOutOfRange},
@@ -146,8 +148,8 @@ TYPED_TEST(RangeTest, DerivedQuantitiesOutOfRangeAreNamedAndLeaveThePlan) {
     const Model<S> md = Model<S>::from(p);
     const bool flushed = (md.mgh == S(0) && p.h != S(0)) || md.alpha_per_yddot == S(0) ||
                          md.amps_per_nm == S(0) || md.volts_per_nm == S(0);
-    bool broken = flushed || !std::isfinite(md.mgh) || !std::isfinite(md.inv_Ks) || !std::isfinite(md.k_emf) ||
-                  !std::isfinite(md.volts_per_nm);
+    bool broken = flushed || !std::isfinite(md.mgh) || !std::isfinite(md.inv_Ks) ||
+                  !std::isfinite(md.k_emf) || !std::isfinite(md.volts_per_nm);
     BoundaryPolynomial<S> poly;
     const Result built = poly.build_rest_to_rest(S(0), c.y2, S(0), c.T);
     broken = broken || built != Result::Ok;

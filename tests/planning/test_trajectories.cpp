@@ -121,7 +121,8 @@ TYPED_TEST(TrajectoryTest, ReplannedThroughFeedForwardKeepsTheRunningModelAndIsC
   Replanned<S> rp;
   ASSERT_TRUE(replan_to_rest(gen, S(0.5), S(0), S(2), rp).ok());
   EXPECT_EQ(replan_to_rest(gen, S(0.5), S(0), S(0.5), rp).result, Result::EmptyInterval);
-  EXPECT_EQ(replan_to_rest(gen, std::numeric_limits<S>::infinity(), S(0), S(2), rp).result, Result::NonFiniteTime);
+  EXPECT_EQ(replan_to_rest(gen, std::numeric_limits<S>::infinity(), S(0), S(2), rp).result,
+            Result::NonFiniteTime);
   EXPECT_EQ(rp.t_end(), S(2));
 }
 

@@ -31,8 +31,8 @@ Simulation run(const FF& ff, double t_end) {
   o.output_times = sample_times(0, t_end, 5000);
   typename FF::SampleType s;
   ff.sample(0.0, s);
-  return simulate(Parameters<double>::table1(), feedforward_input(ff), {s.x.theta, s.x.theta_dot, s.x.alpha, s.x.alpha_dot},
-                  0, t_end, o);
+  return simulate(Parameters<double>::table1(), feedforward_input(ff),
+                  {s.x.theta, s.x.theta_dot, s.x.alpha, s.x.alpha_dot}, 0, t_end, o);
 }
 
 TEST(FeedforwardInput, SequenceIsTrackedWithJoinsAndSignChangesAsBreakpoints) {
