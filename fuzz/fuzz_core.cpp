@@ -46,7 +46,8 @@ template <class S>
 bool sane(const flatarm::Parameters<S>& p, const typename flatarm::Generator<S>::Boundary& from,
           const typename flatarm::Generator<S>::Boundary& to, S t1, S t2) {
   const auto ref = flatarm::Parameters<S>::table1();
-  for (const auto& info : flatarm::kFields) {
+  for (std::size_t i = 0; i < flatarm::kParameterCount; ++i) {
+    const auto& info = flatarm::kFields[i];
     const double v = double(flatarm::field_value(p, info.field));
     const double r = double(flatarm::field_value(ref, info.field));
     if (!(std::fabs(v) <= std::fabs(r) * 256.0 && std::fabs(v) >= std::fabs(r) / 256.0)) return false;
@@ -63,8 +64,8 @@ void fuzz_generator(Bytes& in) {
   using flatarm::Phase;
   using flatarm::Result;
   auto p = flatarm::Parameters<S>::table1();
-  for (const auto& info : flatarm::kFields)
-    if (in.byte() % 4 == 0)
+  for (std::size_t i = 0; i < flatarm::kParameterCount; ++i)
+    if (const auto& info = flatarm::kFields[i]; in.byte() % 4 == 0)
       flatarm::field_ref(p, info.field) = S(in.number(double(flatarm::field_value(p, info.field))));
   typename Gen::Boundary from{}, to{};
   from[0] = S(in.number(0.1));
@@ -96,7 +97,7 @@ void fuzz_generator(Bytes& in) {
     if (st.result != Result::EmptyInterval) fail("t2 <= t1 not reported as EmptyInterval");
   } else if (!finite_from) {
     if (st.result != Result::NonFiniteBoundary) fail("non-finite boundary not reported as NonFiniteBoundary");
-  } else if (st.result != Result::Ok && st.result != Result::NonFiniteBoundary &&
+  } else if (st.result != Result::Ok && !flatarm::is_range_error(st.result) &&
              st.result != Result::EmptyInterval) {
     fail("valid input gave an undocumented status");
   }
@@ -115,6 +116,13 @@ void fuzz_generator(Bytes& in) {
   }
   if (!same_bits(gen.polynomial().t1(), t1) || !same_bits(gen.polynomial().t2(), t2))
     fail("t1/t2 not stored");
+  // A plan that succeeds has a finite feed-forward everywhere (derived quantities are checked).
+  for (const S t : {t1, S(t1 + S(0.5) * (t2 - t1)), t2, S(t2 + S(1))}) {
+    flatarm::Sample<S> at{};
+    gen.sample(t, at);
+    if (!std::isfinite(at.x.voltage) || !std::isfinite(at.x.current) || !std::isfinite(at.x.theta))
+      fail("a successful plan gave a non-finite feed-forward");
+  }
 
   const bool in_domain = sane(p, from, to, t1, t2);
   flatarm::Sample<S> s{};

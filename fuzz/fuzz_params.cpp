@@ -20,16 +20,16 @@ bool same(double a, double b) {
   return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-void check_round_trip(const flatarm::Parameters<double>& p) {
+void check_round_trip(const flatarm::ParameterSet<double>& p) {
   std::string error;
-  flatarm::Parameters<double> back = flatarm::Parameters<double>::table1();
+  flatarm::ParameterSet<double> back{};
   const std::string dumped = flatarm::cli::dump_toml(p);
   if (!flatarm::cli::load_toml(dumped, "dump", back, error)) fail("dump_toml output does not load back");
   for (const auto& info : flatarm::kFields)
     if (!same(flatarm::field_value(p, info.field), flatarm::field_value(back, info.field)))
       fail("dump_toml -> load_toml changed a value");
   (void)flatarm::cli::check_parameters(p);
-  (void)flatarm::cli::check_parameters(p.cast<float>());
+  (void)flatarm::cli::check_parameters(p.arm.cast<float>());
 }
 
 }  // namespace
@@ -37,7 +37,7 @@ void check_round_trip(const flatarm::Parameters<double>& p) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  auto p = flatarm::Parameters<double>::table1();
+  flatarm::ParameterSet<double> p{};
   std::string error;
   bool ok = false;
   if (data[0] % 4 == 0) {

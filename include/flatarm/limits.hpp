@@ -50,11 +50,11 @@ struct Limits {
   Scalar deflection{std::numeric_limits<Scalar>::infinity()};  ///< joint deflection [rad]
   Scalar current{std::numeric_limits<Scalar>::infinity()};     ///< armature current [A]
 
-  /// The amplifier's limits from the parameters (vmax, imax); torque and deflection absent.
-  static constexpr Limits amplifier(const Parameters<Scalar>& p) noexcept {
+  /// The amplifier's limits (vmax, imax); torque and deflection absent.
+  static constexpr Limits amplifier(const Amplifier<Scalar>& a = {}) noexcept {
     Limits l{};
-    l.voltage = p.vmax;
-    l.current = p.imax;
+    l.voltage = a.vmax;
+    l.current = a.imax;
     return l;
   }
 

@@ -62,6 +62,11 @@ struct Status {
   constexpr bool ok() const noexcept { return result == Result::Ok; }
 };
 
+constexpr bool operator==(const Status& a, const Status& b) noexcept {
+  return a.result == b.result && a.field == b.field && a.segment == b.segment;
+}
+constexpr bool operator!=(const Status& a, const Status& b) noexcept { return !(a == b); }
+
 /// A parameter fails its rule (Status::field says which).
 constexpr bool is_parameter_error(Result r) noexcept {
   return r >= Result::ParameterNotFinite && r <= Result::ParameterNotEfficiency;

@@ -76,20 +76,26 @@ const flatarm::Generator<S>& state(const typename CTypes<S>::Gen* g) noexcept {
 }
 
 // Member by member from the field table (field.hpp): a field added there is mapped here.
+// The C structs keep vmax and imax beside the physics (one struct per precision, as in C++'s
+// ParameterSet), so the C ABI is unchanged.
 template <class S, class C>
-flatarm::Parameters<S> to_cpp(const C& c) noexcept {
-  flatarm::Parameters<S> p;
-#define FLATARM_TO_CPP(name, def, unit, text, rule) p.name = c.name;
+flatarm::ParameterSet<S> to_cpp(const C& c) noexcept {
+  flatarm::ParameterSet<S> p;
+#define FLATARM_TO_CPP(name, def, unit, text, rule) p.arm.name = c.name;
   FLATARM_PARAMETER_FIELDS(FLATARM_TO_CPP)
+#undef FLATARM_TO_CPP
+#define FLATARM_TO_CPP(name, def, unit, text, rule) p.amplifier.name = c.name;
   FLATARM_AMPLIFIER_FIELDS(FLATARM_TO_CPP)
 #undef FLATARM_TO_CPP
   return p;
 }
 
 template <class S, class C>
-void to_c(const flatarm::Parameters<S>& p, C& c) noexcept {
-#define FLATARM_TO_C(name, def, unit, text, rule) c.name = p.name;
+void to_c(const flatarm::ParameterSet<S>& p, C& c) noexcept {
+#define FLATARM_TO_C(name, def, unit, text, rule) c.name = p.arm.name;
   FLATARM_PARAMETER_FIELDS(FLATARM_TO_C)
+#undef FLATARM_TO_C
+#define FLATARM_TO_C(name, def, unit, text, rule) c.name = p.amplifier.name;
   FLATARM_AMPLIFIER_FIELDS(FLATARM_TO_C)
 #undef FLATARM_TO_C
 }
@@ -131,7 +137,11 @@ flatarm_result plan(typename CTypes<S>::Gen* gen, const typename CTypes<S>::Para
     lo[r] = from[r];
     hi[r] = to[r];
   }
-  const flatarm::Status st = state<S>(gen).plan(to_cpp<S>(*p), lo, hi, t1, t2);
+  const flatarm::ParameterSet<S> set = to_cpp<S>(*p);
+  // The generator does not use vmax/imax, but the C struct carries them: they must be valid too
+  // (checked first, so that the generator is untouched when they are not).
+  flatarm::Status st = flatarm::validate(set.amplifier);
+  if (st.ok()) st = state<S>(gen).plan(set.arm, lo, hi, t1, t2);
   report(bad, st);
   return c_result(st);
 }
@@ -191,7 +201,7 @@ const char* flatarm_param_error_name(flatarm_param_error e) {
 }
 
 void flatarm_params_default_f(flatarm_params_f* p) {
-  if (p != nullptr) to_c(flatarm::Parameters<float>::table1(), *p);
+  if (p != nullptr) to_c(flatarm::ParameterSet<float>{}, *p);
 }
 flatarm_result flatarm_params_validate_f(const flatarm_params_f* p, flatarm_param_check* bad) {
   return validate<float>(p, bad);
@@ -212,7 +222,7 @@ flatarm_phase flatarm_sample_f(const flatarm_generator_f* gen, float t, flatarm_
 }
 
 void flatarm_params_default_d(flatarm_params_d* p) {
-  if (p != nullptr) to_c(flatarm::Parameters<double>::table1(), *p);
+  if (p != nullptr) to_c(flatarm::ParameterSet<double>{}, *p);
 }
 flatarm_result flatarm_params_validate_d(const flatarm_params_d* p, flatarm_param_check* bad) {
   return validate<double>(p, bad);

@@ -68,12 +68,13 @@ struct Sink {
 };
 
 int run_compare(const CompareCommand& cmd, std::ostream& out, std::ostream& err) {
-  Parameters<double> nominal;
+  ParameterSet<double> loaded;
   std::string error;
-  if (!load_parameters(cmd.source, nominal, error) || !(error = check_parameters(nominal)).empty()) {
+  if (!load_parameters(cmd.source, loaded, error) || !(error = check_parameters(loaded)).empty()) {
     err << "flatarm compare: " << error << "\n";
     return kExitUsage;
   }
+  const Parameters<double> nominal = loaded.arm;
   compare::GridOptions g;
   g.quick = cmd.quick;
   for (const std::string& m : cmd.moves) {

@@ -68,10 +68,10 @@ bool needs_limits(const LimitOptions& o) {
   return !o.waypoints.empty();  // a file may hold timeless points
 }
 
-bool parse_limits(const LimitOptions& o, const Parameters<double>& p, Limits<double>& lim,
+bool parse_limits(const LimitOptions& o, const Amplifier<double>& amp, Limits<double>& lim,
                   std::string& error) {
   Limits<double> l{};
-  l.voltage = p.vmax;
+  l.voltage = amp.vmax;
   if (!parse_limit("--vmax", o.vmax, l.voltage, error) ||
       !parse_limit("--tau-max", o.tau_max, l.torque, error) ||
       !parse_limit("--alpha-max", o.alpha_max, l.deflection, error) ||

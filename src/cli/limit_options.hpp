@@ -44,8 +44,8 @@ void add_limit_options(CLI::App& app, LimitOptions& o);
 /// True when the plan needs limits (minimum time for the move or for a via segment).
 bool needs_limits(const LimitOptions& o);
 
-/// The limits: |V| <= --vmax or the vmax parameter; the others only when given.
-bool parse_limits(const LimitOptions& o, const Parameters<double>& p, Limits<double>& lim,
+/// The limits: |V| <= --vmax or the amplifier's vmax parameter; the others only when given.
+bool parse_limits(const LimitOptions& o, const Amplifier<double>& amp, Limits<double>& lim,
                   std::string& error);
 
 /// --via and then --waypoints, in order; a point without a time gets NaN (minimum time).

@@ -18,7 +18,7 @@ struct ParamsCommand {
 };
 
 int run_params(const ParamsCommand& cmd, std::ostream& out, std::ostream& err) {
-  Parameters<double> p;
+  ParameterSet<double> p;
   std::string error;
   if (!load_parameters(cmd.source, p, error) || !(error = check_parameters(p)).empty()) {
     err << "flatarm params: " << error << "\n";

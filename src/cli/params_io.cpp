@@ -51,7 +51,7 @@ void add_param_options(CLI::App& app, ParamSource& source) {
       ->allow_extra_args(false);
 }
 
-bool load_toml(std::string_view toml_text, std::string_view source_name, Parameters<double>& p,
+bool load_toml(std::string_view toml_text, std::string_view source_name, ParameterSet<double>& p,
                std::string& error) {
   toml::table table;
   try {
@@ -81,7 +81,7 @@ bool load_toml(std::string_view toml_text, std::string_view source_name, Paramet
   return true;
 }
 
-bool load_toml_file(const std::string& path, Parameters<double>& p, std::string& error) {
+bool load_toml_file(const std::string& path, ParameterSet<double>& p, std::string& error) {
   // A parameter file is a few hundred bytes; the cap keeps /dev/zero and the like finite.
   constexpr std::streamsize kMaxBytes = 1 << 20;
   std::ifstream in(path, std::ios::binary);
@@ -103,7 +103,7 @@ bool load_toml_file(const std::string& path, Parameters<double>& p, std::string&
   return load_toml(text, path, p, error);
 }
 
-bool apply_set(std::string_view assignment, Parameters<double>& p, std::string& error) {
+bool apply_set(std::string_view assignment, ParameterSet<double>& p, std::string& error) {
   const auto eq = assignment.find('=');
   const std::string shown(assignment);
   if (eq == std::string_view::npos) {
@@ -126,16 +126,16 @@ bool apply_set(std::string_view assignment, Parameters<double>& p, std::string& 
   return true;
 }
 
-bool load_parameters(const ParamSource& source, Parameters<double>& p, std::string& error) {
-  p = Parameters<double>::table1();
+bool load_parameters(const ParamSource& source, ParameterSet<double>& p, std::string& error) {
+  p = ParameterSet<double>{};
   if (!source.file.empty() && !load_toml_file(source.file, p, error)) return false;
   for (const auto& s : source.sets)
     if (!apply_set(s, p, error)) return false;
   return true;
 }
 
-template <class Scalar>
-std::string explain(const Status& st, const Parameters<Scalar>& p) {
+template <class T>
+std::string explain(const Status& st, const T& p) {
   if (is_parameter_error(st.result))
     return std::string("parameter ") + field_name(st.field) + " " + describe(st.result) + " (got " +
            format_number(field_value(p, st.field)) + ")";
@@ -150,12 +150,19 @@ std::string check_parameters(const Parameters<Scalar>& p) {
   return st.ok() ? std::string() : explain(st, p);
 }
 
+std::string check_parameters(const ParameterSet<double>& p) {
+  if (std::string bad = check_parameters(p.arm); !bad.empty()) return bad;
+  const Status st = validate(p.amplifier);
+  return st.ok() ? std::string() : explain(st, p);
+}
+
+template std::string explain(const Status&, const ParameterSet<double>&);
 template std::string explain(const Status&, const Parameters<double>&);
 template std::string explain(const Status&, const Parameters<float>&);
 template std::string check_parameters(const Parameters<double>&);
 template std::string check_parameters(const Parameters<float>&);
 
-std::string dump_toml(const Parameters<double>& p) {
+std::string dump_toml(const ParameterSet<double>& p) {
   std::string s =
       "# flatarm physical parameters, SI units. The defaults are Table 1 of Markus, \"Flatness\n"
       "# based Feed-forward Control of a Flexible Robot Arm under Gravity and Joint Friction\".\n"

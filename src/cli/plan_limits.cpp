@@ -91,7 +91,7 @@ bool resolve_limits(const PlanOptions& o, Plan& p, std::string& error) {
     return true;
   }
   Limits<double> lim{};
-  if (!parse_limits(lo, p.params, lim, error)) return false;
+  if (!parse_limits(lo, p.amplifier, lim, error)) return false;
   std::ostringstream info;
   info.precision(6);
 

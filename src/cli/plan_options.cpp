@@ -172,8 +172,15 @@ bool resolve_plan(const PlanOptions& o, Plan& plan, std::string& error) {
     error = "--scalar: '" + o.scalar + "' is neither double nor float";
     return false;
   }
-  if (!load_parameters(o.params, p.params, error)) return false;
+  ParameterSet<double> set{};
+  if (!load_parameters(o.params, set, error)) return false;
+  p.params = set.arm;
+  p.amplifier = set.amplifier;
   if (!make_model(p.params, p.model_d, error)) return false;
+  if (const Status st = validate(p.amplifier); !st.ok()) {
+    error = explain(st, set);
+    return false;
+  }
   if (p.scalar == ScalarType::Float && !make_model(p.params, p.model_f, error)) return false;
   if (!resolve_limits(o, p, error)) return false;
   if (!make_grid(p.t1, p.t2 + p.hold, p.rate, p.grid, error)) return false;

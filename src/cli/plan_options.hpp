@@ -65,9 +65,10 @@ struct Plan {
   double hold{0};
   ScalarType scalar{ScalarType::Double};
   Parameters<double> params{};
-  Model<double> model_d{};  ///< from params (Model::make)
-  Model<float> model_f{};   ///< from params rounded to float (scalar == Float only)
-  SampleGrid grid{};        ///< [t1, t2 + hold], both ends included when they fall on the grid
+  Amplifier<double> amplifier{};  ///< vmax, imax: the default voltage limit of --min-time
+  Model<double> model_d{};        ///< from params (Model::make)
+  Model<float> model_f{};         ///< from params rounded to float (scalar == Float only)
+  SampleGrid grid{};              ///< [t1, t2 + hold], both ends included when they fall on the grid
   Generatord generator_d{};
   Generatorf generator_f{};
   PlanSequence sequence{};  ///< via points (replaces the generators when active; see with_feedforward)

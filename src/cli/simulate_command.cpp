@@ -72,20 +72,21 @@ bool parse_x0(const std::string& text, sim::PlantState& x, std::string& error) {
 /// The plant: the planner's parameters, then --plant-params, then each --plant-set.
 bool plant_parameters(const SimulateCommand& cmd, const Plan& plan, Parameters<double>& p,
                       std::string& error) {
-  p = plan.params;
-  if (!cmd.plant.file.empty() && !load_toml_file(cmd.plant.file, p, error)) {
+  ParameterSet<double> set{plan.params, plan.amplifier};
+  if (!cmd.plant.file.empty() && !load_toml_file(cmd.plant.file, set, error)) {
     error = "--plant-params: " + error;
     return false;
   }
   for (const std::string& s : cmd.plant.sets)
-    if (!apply_set(s, p, error)) {
+    if (!apply_set(s, set, error)) {
       error.insert(0, "--plant-set: ");
       return false;
     }
-  if (std::string why = check_parameters(p); !why.empty()) {
+  if (std::string why = check_parameters(set); !why.empty()) {
     error = "plant " + why;
     return false;
   }
+  p = set.arm;
   return true;
 }
 

@@ -60,8 +60,6 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
       {Field::g, -inf, Result::ParameterNotFinite},
       {Field::eta_g, S(1.0001), Result::ParameterNotEfficiency},
       {Field::eta_m, S(0), Result::ParameterNotEfficiency},
-      {Field::vmax, S(0), Result::ParameterNotPositive},
-      {Field::imax, S(-3), Result::ParameterNotPositive},
   };
   for (const auto& c : bad) {
     SCOPED_TRACE(field_name(c.field));
@@ -74,6 +72,15 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
     EXPECT_TRUE(is_parameter_error(st.result));
     EXPECT_FALSE(st.ok());
     expect_unchanged(g);
+  }
+  // The amplifier's limits are not the generator's input; they are validated with the limits.
+  for (const auto& c : {Bad{Field::vmax, S(0), Result::ParameterNotPositive},
+                        Bad{Field::imax, S(-3), Result::ParameterNotPositive}}) {
+    ParameterSet<S> set{};
+    field_ref(set, c.field) = c.value;
+    const Status st = validate(set);
+    EXPECT_EQ(st.result, c.error);
+    EXPECT_EQ(st.field, c.field);
   }
 }
 
@@ -107,11 +114,12 @@ TYPED_TEST(BadInputApi, BadTimesAndBoundaries) {
 
 TYPED_TEST(BadInputApi, DerivativeThatOverflowsAfterScalingIsRefused) {
   using S = TypeParam;
-  // y'''' = 1e30 (float) / 1e300 (double) over a long move: T^4 y'''' is not representable.
+  // y'''' = 1e30 (float) / 1e300 (double) over a long move: T^4 y'''' is not representable, and the
+  // Status says it is the polynomial (every input is finite).
   typename Generator<S>::Boundary from{}, to{};
   from[4] = std::is_same_v<S, float> ? S(1e30) : S(1e300);
   Generator<S> g = planned<S>();
-  EXPECT_EQ(g.plan(Parameters<S>::table1(), from, to, S(0), S(1e3)).result, Result::NonFiniteBoundary);
+  EXPECT_EQ(g.plan(Parameters<S>::table1(), from, to, S(0), S(1e3)).result, Result::PolynomialOutOfRange);
   expect_unchanged(g);
 }
 

@@ -113,7 +113,7 @@ TYPED_TEST(CApiTest, DefaultParametersAreTable1) {
   typename C<S>::Params p;
   std::memset(&p, 0xff, sizeof p);
   C<S>::params_default(&p);
-  const Parameters<S> t = Parameters<S>::table1();
+  const ParameterSet<S> t{};  // Table 1 and the amplifier
   for (const auto& info : kFields)
     EXPECT_EQ(bits(member(p, info.field)), bits(field_value(t, info.field))) << info.name;
   flatarm_param_check bad{FLATARM_FIELD_M, FLATARM_PARAM_NOT_FINITE};

@@ -6,7 +6,7 @@
 namespace flatarm::test {
 namespace {
 
-void expect_same(const Parameters<double>& a, const Parameters<double>& b) {
+void expect_same(const ParameterSet<double>& a, const ParameterSet<double>& b) {
   for (const auto& info : kFields)
     EXPECT_TRUE(same_bits(field_value(a, info.field), field_value(b, info.field))) << info.name;
 }
@@ -15,17 +15,19 @@ TEST(CliParams, PrintsTable1AsTomlThatLoadsBack) {
   const CliResult r = run_cli({"params"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  Parameters<double> p{};
+  ParameterSet<double> p{};
   for (const auto& info : kFields) field_ref(p, info.field) = -123.0;  // every field must be set
   std::string error;
   ASSERT_TRUE(cli::load_toml(r.out, "params", p, error)) << error;
-  expect_same(p, Parameters<double>::table1());
-  // Table 1 as printed in the paper.
-  EXPECT_EQ(p.m, 0.403);
-  EXPECT_EQ(p.Ks, 1.61);
-  EXPECT_EQ(p.Km, 0.00767);
-  EXPECT_EQ(p.Kg, 70.0);
-  EXPECT_EQ(p.g, -9.81);
+  expect_same(p, ParameterSet<double>{});
+  // Table 1 as printed in the paper, and the UPM-1503 amplifier.
+  EXPECT_EQ(p.arm.m, 0.403);
+  EXPECT_EQ(p.arm.Ks, 1.61);
+  EXPECT_EQ(p.arm.Km, 0.00767);
+  EXPECT_EQ(p.arm.Kg, 70.0);
+  EXPECT_EQ(p.arm.g, -9.81);
+  EXPECT_EQ(p.amplifier.vmax, 15.0);
+  EXPECT_EQ(p.amplifier.imax, 3.0);
   // Units and descriptions as comments.
   EXPECT_NE(r.out.find("# joint stiffness [N m/rad]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\nKs = 1.61\n"), std::string::npos);
@@ -50,22 +52,23 @@ TEST(CliParams, SetAndFileAreApplied) {
   const CliResult r =
       run_cli({"params", "--params", (dir / "p.toml").string(), "--set", "Jh=0.003", "--set", "eta_g=0.9"});
   ASSERT_EQ(r.status, 0) << r.err;
-  Parameters<double> p{};
+  ParameterSet<double> p{};
   std::string error;
   ASSERT_TRUE(cli::load_toml(r.out, "params", p, error)) << error;
-  Parameters<double> want = Parameters<double>::table1();
-  want.Kg = 50;
-  want.Jh = 0.003;
-  want.eta_g = 0.9;
+  ParameterSet<double> want{};
+  want.arm.Kg = 50;
+  want.arm.Jh = 0.003;
+  want.arm.eta_g = 0.9;
   expect_same(p, want);
 }
 
 TEST(CliParams, ShortestRoundTripValuesLoadBackExactly) {
-  Parameters<double> p = Parameters<double>::table1();
-  p.m = 0.1 + 0.2;  // 0.30000000000000004
-  p.h = -1e-300;
-  p.Kg = 1e22;
-  Parameters<double> back{};
+  ParameterSet<double> p{};
+  p.arm.m = 0.1 + 0.2;  // 0.30000000000000004
+  p.arm.h = -1e-300;
+  p.arm.Kg = 1e22;
+  p.amplifier.vmax = 24;
+  ParameterSet<double> back{};
   std::string error;
   ASSERT_TRUE(cli::load_toml(cli::dump_toml(p), "dump", back, error)) << error;
   expect_same(back, p);

@@ -22,7 +22,8 @@ Jet<double> random_jet(std::mt19937_64& g) {
 
 P random_params(std::mt19937_64& g) {
   P p;
-  for (const auto& f : kFields) {
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const FieldInfo& f = kFields[i];
     double& v = field_ref(p, f.field);
     if (f.rule == Rule::Efficiency)
       v = test::uniform<double>(g, 0.5, 1.0);

@@ -45,7 +45,7 @@ TYPED_TEST_SUITE(FieldTableTest, Scalars);
 
 TYPED_TEST(FieldTableTest, NamesDefaultsRulesAndMembersRoundTrip) {
   using S = TypeParam;
-  const Parameters<S> table1 = Parameters<S>::table1();
+  const ParameterSet<S> table1{};
   EXPECT_EQ(kFields.size(), kFieldCount);
   for (std::size_t i = 0; i < kFields.size(); ++i) {
     const FieldInfo& info = kFields[i];
@@ -56,17 +56,18 @@ TYPED_TEST(FieldTableTest, NamesDefaultsRulesAndMembersRoundTrip) {
     EXPECT_EQ(field_value(table1, info.field), S(info.default_value));
     EXPECT_EQ(is_amplifier_field(info.field), i >= kParameterCount);
     // Writing a field changes that member only.
-    Parameters<S> p = table1;
+    ParameterSet<S> p = table1;
     field_ref(p, info.field) = S(-1234.5);
     for (const FieldInfo& other : kFields)
       EXPECT_EQ(field_value(p, other.field),
                 other.field == info.field ? S(-1234.5) : field_value(table1, other.field));
     // cast() carries every field.
-    const Parameters<double> d = p.template cast<double>();
+    const ParameterSet<double> d = p.template cast<double>();
     for (const FieldInfo& other : kFields)
       EXPECT_EQ(field_value(d, other.field), double(field_value(p, other.field)));
-    // The rule from the table decides validation.
+    // The rule from the table decides validation, of the struct that holds the field.
     const Status st = validate(p);
+    EXPECT_EQ(st, is_amplifier_field(info.field) ? validate(p.amplifier) : validate(p.arm));
     if (info.rule == Rule::Finite) {
       EXPECT_TRUE(st.ok());
     } else {
@@ -79,12 +80,15 @@ TYPED_TEST(FieldTableTest, NamesDefaultsRulesAndMembersRoundTrip) {
   EXPECT_EQ(field_from_name("mass"), Field::none);
   EXPECT_EQ(field_from_name(""), Field::none);
   // The Table 1 values as printed (independent of the table).
-  EXPECT_EQ(table1.m, S(0.403));
-  EXPECT_EQ(table1.Ks, S(1.61));
-  EXPECT_EQ(table1.fc, S(1.734));
-  EXPECT_EQ(table1.g, S(-9.81));
-  EXPECT_EQ(table1.vmax, S(15));
-  EXPECT_EQ(table1.imax, S(3));
+  EXPECT_EQ(table1.arm.m, S(0.403));
+  EXPECT_EQ(table1.arm.Ks, S(1.61));
+  EXPECT_EQ(table1.arm.fc, S(1.734));
+  EXPECT_EQ(table1.arm.g, S(-9.81));
+  EXPECT_EQ(table1.amplifier.vmax, S(15));
+  EXPECT_EQ(table1.amplifier.imax, S(3));
+  // vmax and imax are not physics: Parameters holds the table's first kParameterCount fields.
+  static_assert(sizeof(Parameters<S>) == kParameterCount * sizeof(S));
+  static_assert(sizeof(Amplifier<S>) == (kFieldCount - kParameterCount) * sizeof(S));
 }
 
 /// A case of valid, finite inputs whose derived quantity is out of range in Scalar.

@@ -131,7 +131,8 @@ TEST(MinTime, VoltageBelowTheHoldingNeedIsInfeasible) {
 TEST(MinTime, TheUpm1503CurrentLimitCannotOvercomeCoulombFriction) {
   // fc / (Kg Km) = 3.23 A > imax = 3 A with Table 1 and eta = 1.
   const Parameters<double> p = Parameters<double>::table1();
-  const MinTime<double> mt = min_time_rest_to_rest(p, 0.0, 0.06, Limits<double>::amplifier(p));
+  const MinTime<double> mt =
+      min_time_rest_to_rest(p, 0.0, 0.06, Limits<double>::amplifier(Amplifier<double>{}));
   EXPECT_EQ(mt.status.result, Result::InfeasibleInRange);
   EXPECT_EQ(mt.limiting, Quantity::Current);
 }
