@@ -3,7 +3,9 @@
 /// Plan + inverse: the single-link feed-forward generator called once per control cycle, the
 /// pair (boundary polynomial, single-link model) of feedforward.hpp.
 
+#include <array>
 #include <cmath>
+#include <new>
 
 #include "flatarm/feedforward.hpp"
 #include "flatarm/inverse.hpp"
@@ -19,27 +21,22 @@ namespace flatarm {
 template <class Scalar>
 using Sample = BasicSample<Scalar, Jet<Scalar>, MotionState<Scalar>>;
 
-/// Result::Ok when every intermediate of the inverse stays finite over the whole polynomial
-/// (and its held end jets), else FeedForwardOutOfRange. Why it is enough: on delta in [0, 1],
-/// |y^(r)| <= sum_k |c_{k+r}| (k+r)!/k! T^-r, and the inverse (inverse.hpp) applied to these
-/// bounds with |sin|, |cos| <= 1 and every term's magnitude added bounds each intermediate of
-/// the actual inverse, so finite bounds mean a finite feed-forward (the bound overestimates by
-/// a modest factor: only moves within that factor of the range are refused).
+namespace detail {
+
+/// sum_k (k+r)!/k! over the terms of derivative r's table: |y^(r)| <= this max_k |c_k| T^-r.
 template <class Scalar, int N>
-constexpr Result feedforward_range(const Model<Scalar>& md,
-                                   const BoundaryPolynomial<Scalar, N>& poly) noexcept {
-  constexpr const auto& pc = detail::kPlanConstants<Scalar, N>;
-  constexpr int deg = BoundaryPolynomial<Scalar, N>::kDegree;
-  const auto& c = poly.coefficients();
-  const Scalar inv_T = Scalar(1) / poly.duration();
-  Scalar Y[kJetOrder + 1]{};
-  Scalar inv_Tr = Scalar(1);
-  for (int r = 0; r <= kJetOrder; ++r) {
-    Scalar acc = Scalar(0);
-    for (int k = 0; k + r <= deg; ++k) acc += std::fabs(c[k + r]) * (pc.derivative[r][k] * inv_Tr);
-    Y[r] = acc;
-    inv_Tr *= inv_T;
-  }
+constexpr std::array<Scalar, kJetOrder + 1> derivative_sums() noexcept {
+  std::array<Scalar, kJetOrder + 1> out{};
+  for (int r = 0; r <= kJetOrder; ++r)
+    for (int k = 0; k + r <= 2 * N + 1; ++k) out[r] += kPlanConstants<Scalar, N>.derivative[r][k];
+  return out;
+}
+
+/// The inverse (inverse.hpp) applied to magnitude bounds Y[r] >= |y^(r)|, with |sin|, |cos| <= 1
+/// and every term's magnitude added: each result bounds the matching intermediate of the actual
+/// inverse. Every term is >= 0, so the sum is finite exactly when each term is.
+template <class Scalar>
+constexpr Scalar inverse_bound(const Model<Scalar>& md, const Scalar (&Y)[kJetOrder + 1]) noexcept {
   const Scalar A = std::fabs(md.alpha_per_sin), B = md.alpha_per_yddot;
   const Scalar Ay1 = A * Y[1];
   const Scalar spring = std::fabs(md.mgh) + md.JL * Y[2];
@@ -50,10 +47,95 @@ constexpr Result feedforward_range(const Model<Scalar>& md,
   const Scalar torque = md.Jh * (Y[2] + alpha_ddot) + md.b * theta_dot + spring + md.fc;
   const Scalar current = torque * md.amps_per_nm;
   const Scalar voltage = md.volts_per_nm * torque + md.k_emf * theta_dot;
-  // Every term is >= 0: their sum is finite exactly when each is (up to the range's end).
-  const Scalar probe = Y[0] + alpha + current + voltage;
-  return std::isfinite(probe) ? Result::Ok : Result::FeedForwardOutOfRange;
+  return Y[0] + alpha + current + voltage;
 }
+
+/// The largest of derivative_sums.
+template <class Scalar, int N>
+constexpr Scalar max_derivative_sum() noexcept {
+  Scalar m = Scalar(0);
+  for (const Scalar v : derivative_sums<Scalar, N>()) m = v > m ? v : m;
+  return m;
+}
+
+/// K with max_k |c_k| <= K max_r max(|lo[r]|, |hi[r]|) for hermite_coefficients (triangle
+/// inequality through its two steps: c_r = lo[r]/r!, then the Hermite inverse on the rest),
+/// with 1 % to spare for round-off. The same K holds for the expansion about t2.
+template <class Scalar, int N>
+constexpr Scalar coefficient_bound() noexcept {
+  double rhs[N + 1]{};
+  for (int r = 0; r <= N; ++r) {
+    rhs[r] = 1;
+    for (int k = r; k <= N; ++k) rhs[r] += falling(k, r) / factorial(k);
+  }
+  double K = 1;
+  for (int j = 0; j <= N; ++j) {
+    double s = 0;
+    for (int r = 0; r <= N; ++r) {
+      const double h = kHermiteInverse<N>.a[j][r];
+      s += (h < 0 ? -h : h) * rhs[r];
+    }
+    K = s > K ? s : K;
+  }
+  return Scalar(K * 1.01);
+}
+
+}  // namespace detail
+
+namespace detail {
+template <class Scalar, int N>
+Result feedforward_range_exact(const Model<Scalar>& md, const std::array<Scalar, 2 * N + 2>& c,
+                               Scalar inv_T) noexcept;
+}  // namespace detail
+
+/// Result::Ok when every intermediate of the inverse stays finite over the whole polynomial
+/// (and its held end jets), else FeedForwardOutOfRange. Why it is enough: on delta in [0, 1],
+/// |y^(r)| <= sum_k |c_{k+r}| (k+r)!/k! T^-r, and detail::inverse_bound of these bounds each
+/// intermediate of the inverse, so finite bounds mean a finite feed-forward. A cheap, looser
+/// bound (max_k |c_k| for every coefficient) settles the usual case; the term-wise one decides
+/// near the range's end, so only moves within a modest factor of overflow are refused.
+template <class Scalar, int N>
+constexpr Result feedforward_range(const Model<Scalar>& md, const std::array<Scalar, 2 * N + 2>& c,
+                                   Scalar inv_T) noexcept {
+  constexpr int deg = 2 * N + 1;
+  constexpr std::array<Scalar, kJetOrder + 1> sums = detail::derivative_sums<Scalar, N>();
+  Scalar M = Scalar(0);
+  for (int k = 0; k <= deg; ++k) M = std::fabs(c[k]) > M ? std::fabs(c[k]) : M;  // c is finite here
+  Scalar Y[kJetOrder + 1]{};
+  Scalar inv_Tr = Scalar(1);
+  for (int r = 0; r <= kJetOrder; ++r) {
+    Y[r] = M * sums[r] * inv_Tr;
+    inv_Tr *= inv_T;
+  }
+  if (std::isfinite(detail::inverse_bound(md, Y))) return Result::Ok;
+  return detail::feedforward_range_exact<Scalar, N>(md, c, inv_T);
+}
+
+namespace detail {
+
+/// feedforward_range's term-wise bound, for moves near the range's end (rare: kept out of line,
+/// so that the usual plan stays small).
+template <class Scalar, int N>
+[[gnu::cold, gnu::noinline]] Result feedforward_range_exact(const Model<Scalar>& md,
+                                                            const std::array<Scalar, 2 * N + 2>& c,
+                                                            Scalar inv_T) noexcept {
+  constexpr int deg = 2 * N + 1;
+  Scalar Y[kJetOrder + 1]{};
+  Scalar inv_Tr = Scalar(1);
+  constexpr const auto& pc = detail::kPlanConstants<Scalar, N>;
+  inv_Tr = Scalar(1);
+  for (int r = 0; r <= kJetOrder; ++r) {
+    Scalar acc = Scalar(0);
+    for (int k = 0; k + r <= deg; ++k) acc += std::fabs(c[k + r]) * (pc.derivative[r][k] * inv_Tr);
+    Y[r] = acc;
+    inv_Tr *= inv_T;
+  }
+  // A derivative bound that overflows is the polynomial's tables (y^(r) itself), not the inverse.
+  if (!std::isfinite(Y[0] + Y[1] + Y[2] + Y[3] + Y[4])) return Result::PolynomialOutOfRange;
+  return std::isfinite(detail::inverse_bound(md, Y)) ? Result::Ok : Result::FeedForwardOutOfRange;
+}
+
+}  // namespace detail
 
 /// Rest-to-rest or general boundary-value feed-forward for the vertical flexible-joint arm.
 /// Real-time: no allocation, no exceptions, no RTTI, no I/O; plan() does all the work that
@@ -82,10 +164,15 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
   /// The same with a model made before (Model::make): replanning keeps the model this way.
   Status plan(const Model<Scalar>& md, const Boundary& from, const Boundary& to, Scalar t1,
               Scalar t2) noexcept {
-    Polynomial poly{};
-    const Status st = build(md, poly, from, to, t1, t2);
+    // Usually a cheap bound settles the range before building, and the polynomial is built in
+    // place (build() leaves it unchanged on failure). Else it is built aside and checked
+    // exactly first. One build call either way (code size on a microcontroller).
+    const bool in_range = clearly_in_range(md, from, to, t1, t2);
+    Scratch scratch;
+    Polynomial* target = in_range ? &trajectory_ : new (&scratch.poly) Polynomial();
+    const Status st = build(md, *target, from, to, t1, t2, !in_range);
     if (!st.ok()) return st;
-    trajectory_ = poly;
+    if (!in_range) trajectory_ = *target;
     arm_ = md;
     return {};
   }
@@ -95,9 +182,10 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
     return plan(params, at_rest<Scalar, N>(y1), at_rest<Scalar, N>(y2), t1, t2);
   }
 
-  /// Builds `poly` and checks the feed-forward's range under `md` (the checks of plan()).
+  /// Builds `poly` and checks the feed-forward's range under `md` (the checks of plan());
+  /// on failure `poly` may have been built (callers pass a scratch polynomial).
   static Status build(const Model<Scalar>& md, Polynomial& poly, const Boundary& from, const Boundary& to,
-                      Scalar t1, Scalar t2) noexcept {
+                      Scalar t1, Scalar t2, bool check_range = true) noexcept {
     Result r = poly.build(from, to, t1, t2);
     if (r == Result::NonFiniteBoundary) {
       // build() says so also when finite boundaries overflow its tables: name that.
@@ -105,7 +193,8 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
       for (int k = 0; k <= N; ++k) finite = finite && std::isfinite(from[k]) && std::isfinite(to[k]);
       if (finite) r = Result::PolynomialOutOfRange;
     }
-    if (r == Result::Ok) r = feedforward_range(md, poly);
+    if (r == Result::Ok && check_range)
+      r = detail::feedforward_range_exact<Scalar, N>(md, poly.coefficients(), Scalar(1) / poly.duration());
     return {r};
   }
 
@@ -113,6 +202,50 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
 
   const Polynomial& polynomial() const noexcept { return trajectory_; }
   const Model<Scalar>& model() const noexcept { return arm_; }
+
+ private:
+  /// Storage for a polynomial, not initialised until used (the usual plan does not).
+  union Scratch {
+    Scratch() noexcept {}
+    Polynomial poly;
+  };
+
+  /// True when a cheap bound shows that the polynomial's tables and the feed-forward stay
+  /// finite: then build() needs no range check after it and plan() builds in place. False for
+  /// non-finite or empty inputs and near the range's end, where the exact check decides.
+  /// The bound: every |c_k| <= K B (detail::coefficient_bound, B the largest scaled boundary
+  /// value), so every |y^(r)| <= U = max(1, K S B max(1, 1/T)^4) (S the largest derivative
+  /// sum), and each term of detail::inverse_bound is at most a model constant times U^2.
+  /// Few dependent operations, so it costs little next to build().
+  static bool clearly_in_range(const Model<Scalar>& md, const Boundary& from, const Boundary& to, Scalar t1,
+                               Scalar t2) noexcept {
+    constexpr Scalar KS = detail::coefficient_bound<Scalar, N>() * detail::max_derivative_sum<Scalar, N>();
+    const Scalar T = t2 - t1;
+    if (!(T > Scalar(0)) || !std::isfinite(T)) return false;
+    // Selects, not std::fmax (a libm call without -ffinite-math-only); NaN is caught by `probe`.
+    Scalar B = Scalar(0), probe = Scalar(0);
+    for (int r = 0; r <= N; ++r) {
+      const Scalar a = std::fabs(from[r]), b = std::fabs(to[r]);
+      B = a > B ? a : B;
+      B = b > B ? b : B;
+      probe += (a + b) * Scalar(0);
+    }
+    // The scaled jets |y^(r)| T^r <= B max(1, T)^N, and the derivatives of the move scale with
+    // max(1, 1/T)^4: both within g^max(N, 4), g = max(T, 1/T) >= 1.
+    const Scalar inv_T = Scalar(1) / T;
+    const Scalar g = T > inv_T ? T : inv_T;
+    Scalar gp = Scalar(1);
+    for (int k = 0; k < (N > kJetOrder ? N : kJetOrder); ++k) gp *= g;
+    const Scalar Y = KS * B * gp;
+    const Scalar U = Y > Scalar(1) ? Y : Scalar(1);
+    // The inverse's terms per U^2 (see detail::inverse_bound): independent of the move.
+    const Scalar A = std::fabs(md.alpha_per_sin), Bd = md.alpha_per_yddot, G = std::fabs(md.mgh) + md.JL;
+    const Scalar rate = Scalar(1) + A + Bd;
+    const Scalar torque = md.Jh * (Scalar(1) + A + rate) + md.b * rate + G + md.fc;
+    const Scalar C =
+        Scalar(1) + G * md.inv_Ks + (md.amps_per_nm + md.volts_per_nm) * torque + md.k_emf * rate;
+    return probe == Scalar(0) && std::isfinite(C * U * U);
+  }
 };
 
 using Generatord = Generator<double>;

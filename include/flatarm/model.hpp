@@ -64,26 +64,28 @@ struct Model {
     if (!valid.ok()) return valid;
     const Model md = from(p);
     // One test for the usual case: v * 0 is 0 for finite v, NaN for infinite v; a flushed
-    // constant is caught by the products below.
+    // constant is caught by the products below. The rare failure is named out of line.
     const Scalar probe = (md.mgh + md.inv_Ks + md.alpha_per_sin + md.alpha_per_yddot + md.k_emf +
                           md.amps_per_nm + md.volts_per_nm) *
                          Scalar(0);
     const bool gravity = p.g != Scalar(0) && p.h != Scalar(0);
     if (!(probe == Scalar(0)) || (gravity && (md.mgh == Scalar(0) || md.alpha_per_sin == Scalar(0))) ||
         md.inv_Ks == Scalar(0) || md.alpha_per_yddot == Scalar(0) || md.k_emf == Scalar(0) ||
-        md.amps_per_nm == Scalar(0) || md.volts_per_nm == Scalar(0)) {
-      if (!std::isfinite(md.mgh) || (gravity && md.mgh == Scalar(0)))
-        return {Result::GravityTorqueOutOfRange};
-      if (!std::isfinite(md.inv_Ks) || md.inv_Ks == Scalar(0)) return {Result::ComplianceOutOfRange};
-      if (!std::isfinite(md.k_emf) || !std::isfinite(md.amps_per_nm) || md.k_emf == Scalar(0) ||
-          md.amps_per_nm == Scalar(0))
-        return {Result::MotorGainOutOfRange};
-      if (!std::isfinite(md.volts_per_nm) || md.volts_per_nm == Scalar(0))
-        return {Result::VoltageGainOutOfRange};
-      return {Result::DeflectionGainOutOfRange};
-    }
+        md.amps_per_nm == Scalar(0) || md.volts_per_nm == Scalar(0))
+      return {out_of_range(md, gravity)};
     out = md;
     return {};
+  }
+
+  /// Which derived constant of make() is out of range (the rare path, out of line).
+  [[gnu::cold, gnu::noinline]] static constexpr Result out_of_range(const Model& md, bool gravity) noexcept {
+    if (!std::isfinite(md.mgh) || (gravity && md.mgh == Scalar(0))) return Result::GravityTorqueOutOfRange;
+    if (!std::isfinite(md.inv_Ks) || md.inv_Ks == Scalar(0)) return Result::ComplianceOutOfRange;
+    if (!std::isfinite(md.k_emf) || !std::isfinite(md.amps_per_nm) || md.k_emf == Scalar(0) ||
+        md.amps_per_nm == Scalar(0))
+      return Result::MotorGainOutOfRange;
+    if (!std::isfinite(md.volts_per_nm) || md.volts_per_nm == Scalar(0)) return Result::VoltageGainOutOfRange;
+    return Result::DeflectionGainOutOfRange;
   }
 
   /// States and inputs from the flat output's jet (defined in inverse.hpp).

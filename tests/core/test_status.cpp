@@ -183,6 +183,20 @@ TYPED_TEST(RangeTest, LargeButRepresentableInputsStillPlan) {
     gen.sample(S(0.5) * S(i) / S(100), s);
     ASSERT_TRUE(std::isfinite(s.x.voltage) && std::isfinite(s.x.current)) << i;
   }
+  // Near the end of the range the cheap bound in plan() cannot decide and the exact one does:
+  // the plan succeeds, equals the polynomial built directly, and its feed-forward is finite.
+  Parameters<S> heavy = Parameters<S>::table1();
+  heavy.Jh = dbl ? S(1e295) : S(1e30);
+  Generator<S> edge;
+  ASSERT_TRUE(edge.plan_rest_to_rest(heavy, S(0), S(1), S(0), S(1)).ok());
+  BoundaryPolynomial<S> direct;
+  ASSERT_EQ(direct.build_rest_to_rest(S(0), S(1), S(0), S(1)), Result::Ok);
+  EXPECT_EQ(std::memcmp(&edge.polynomial(), &direct, sizeof direct), 0);
+  for (int i = 0; i <= 100; ++i) {
+    Sample<S> s;
+    edge.sample(S(i) / S(100), s);
+    ASSERT_TRUE(std::isfinite(s.x.voltage) && std::isfinite(s.x.current)) << i;
+  }
   // A boundary derivative that overflows only after scaling by the duration.
   typename Generator<S>::Boundary from{}, to{};
   to[0] = S(1);
