@@ -38,3 +38,8 @@ flatarm_cli_exe_test(disk_full ARGS "plan|--to|0.06|--duration|1" SHELL_REDIRECT
   STDERR "cannot write")
 flatarm_cli_exe_test(disk_full_output ARGS "plan|--to|0.06|--duration|1|--output|/dev/full" STATUS 2
   STDOUT "^$" STDERR "--output '/dev/full': write failed")
+flatarm_cli_exe_test(derived_out_of_range ARGS "plan|--to|0.06|--duration|1|--set|m=1e300|--set|h=1e10" STATUS 2
+  STDOUT "^$" STDERR "m g h is out of range")
+flatarm_cli_exe_test(derived_out_of_range_float
+  ARGS "plan|--to|1|--duration|1|--scalar|float|--set|Jh=3e38" STATUS 2 STDOUT "^$"
+  STDERR "feed-forward torque, current or voltage of the move overflows in float")

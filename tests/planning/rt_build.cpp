@@ -2,6 +2,7 @@
 #include "flatarm/min_time.hpp"
 #include "flatarm/replan.hpp"
 #include "flatarm/sequence.hpp"
+#include "flatarm/sign_changes.hpp"
 
 int main() {
   using namespace flatarm;
@@ -16,5 +17,11 @@ int main() {
   const Via<float> via[2] = {{0.1f, 1.0f}, {0.0f, 2.0f}};
   if (!seq.plan(Parameters<float>::table1(), 0.0f, 0.0f, via, 2).ok()) return 3;
   Sample<float> s{};
-  return seq.sample(1.5f, s) == Phase::Moving ? 0 : 4;
+  if (seq.sample(1.5f, s) != Phase::Moving) return 4;
+  // The replanned trajectory and the sign-change finder, too.
+  Replanned<double> rp;
+  if (!replan_to_rest(gen, 0.3 * mt.duration, -0.1, mt.duration * 3, rp).ok()) return 5;
+  int changes = 0;
+  for_each_sign_change(rp, [&changes](double, int) noexcept { ++changes; });
+  return changes >= 0 ? 0 : 6;
 }

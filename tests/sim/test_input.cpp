@@ -78,5 +78,24 @@ TEST(FeedforwardInput, FloatGeneratorDrivesWithItsOwnFloatVoltage) {
   EXPECT_EQ(in.breakpoints.back(), 1.0);
 }
 
+TEST(FeedforwardInput, SimulatorErrorsMapOntoTheCoreStatus) {
+  Parameters<double> bad = Parameters<double>::table1();
+  bad.Ks = -1;
+  const Simulation r = simulate(bad, zero_voltage(), {}, 0, 1);
+  ASSERT_FALSE(r.ok());
+  const Status st = to_status(*r.error);
+  EXPECT_EQ(st.result, Result::ParameterNotPositive);
+  EXPECT_EQ(st.field, Field::Ks);
+  EXPECT_EQ(to_status(SimError{ErrorCode::InvalidInput, ""}).result, Result::InvalidInput);
+  EXPECT_EQ(to_status(SimError{ErrorCode::InputNotFinite, ""}).result, Result::InputNotFinite);
+  EXPECT_EQ(to_status(SimError{ErrorCode::InputFailed, ""}).result, Result::InputFailed);
+  EXPECT_EQ(to_status(SimError{ErrorCode::SolverFailure, ""}).result, Result::SolverFailure);
+  EXPECT_EQ(to_status(SimError{ErrorCode::TooManySteps, ""}).result, Result::TooManySteps);
+  EXPECT_EQ(to_status(SimError{ErrorCode::TooManySwitches, ""}).result, Result::TooManySwitches);
+  // The texts agree: the simulator's words are the core's.
+  EXPECT_STREQ(describe(ErrorCode::TooManySteps), describe(Result::TooManySteps));
+  EXPECT_STREQ(describe(ErrorCode::InputNotFinite), describe(Result::InputNotFinite));
+}
+
 }  // namespace
 }  // namespace flatarm::sim
