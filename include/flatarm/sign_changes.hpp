@@ -18,7 +18,8 @@ namespace flatarm {
 /// the new sign, to adjacent floating-point numbers). Changes closer together than one grid
 /// cell are missed. Breakpoints beyond MaxBreakpoints are ignored (their pieces merge).
 template <int MaxBreakpoints = 256, class FF, class OnChange>
-void for_each_sign_change(const FF& ff, OnChange&& on_change, int grid = 4096) {
+void for_each_sign_change(const FF& ff, OnChange&& on_change,
+                          int grid = 4096) noexcept(noexcept(on_change(typename FF::Scalar{}, 0))) {
   using Scalar = typename FF::Scalar;
   std::array<Scalar, MaxBreakpoints> bp{};
   int n = ff.trajectory().breakpoints(bp.data(), MaxBreakpoints);
