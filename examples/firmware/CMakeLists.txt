@@ -20,6 +20,9 @@ get_filename_component(FLATARM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 add_library(fw_flags INTERFACE)
 target_compile_options(fw_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic -Werror
                                           $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+# Release at -O2 (after CMake's -O3, so it wins): on the M4F -O3 saves 6 of 289 instructions a
+# sample but unrolls planning into 1.8 KB more flash (measured by tools/firmware-check).
+target_compile_options(fw_flags INTERFACE $<$<CONFIG:Release>:-O2>)
 target_compile_definitions(fw_flags INTERFACE EIGEN_NO_MALLOC)
 target_include_directories(fw_flags INTERFACE ${FLATARM_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -349,7 +349,9 @@ class BoundaryPolynomial {
     // c expands p about delta = 0, e expands q(x) = p(1 - x) about x = 0, both by the Hermite
     // solve, so that each reproduces its own end jet exactly.
     Coefficients c, e;
-    if (detail::is_rest_to_rest<Scalar, N>(from, to)) {
+    // The rest-to-rest fast path and the in-place build below are for speed on hosts; the
+    // Cortex-M4F build keeps one path of each (same bits, a third less flash).
+    if (FLATARM_PLAN_SIMD && detail::is_rest_to_rest<Scalar, N>(from, to)) {
       detail::rest_to_rest_coefficients<Scalar, N>(lo, hi, c, e);
     } else {
       Boundary lo_rev{}, hi_rev{};
@@ -366,7 +368,7 @@ class BoundaryPolynomial {
 #endif
     }
 
-    if (detail::products_stay_finite<Scalar, N>(c, e, inv_T)) {
+    if (FLATARM_PLAN_SIMD && detail::products_stay_finite<Scalar, N>(c, e, inv_T)) {
       // No table entry can overflow: build in place (a copy of the tables costs as much as
       // computing them).
       scale(c, e, inv_T, fwd_, bwd_);

@@ -45,7 +45,7 @@ int fail(std::ostream& err, const std::string& message, int code = kExitUsage) {
   return code;
 }
 
-int run_experiment(const IdentifyCommand& cmd, const Parameters<double>& p, std::ostream& out,
+int run_experiment(const IdentifyCommand& cmd, const ParameterSet<double>& ps, std::ostream& out,
                    std::ostream& err) {
   double duration = identify::kDefaultDuration, rate = identify::kDefaultRate;
   if (!cmd.duration.empty() && !parse_finite(cmd.duration, duration))
@@ -54,7 +54,7 @@ int run_experiment(const IdentifyCommand& cmd, const Parameters<double>& p, std:
     return fail(err, "--rate: '" + cmd.rate + "' is not a finite number");
   std::vector<double> t, v;
   std::string error;
-  if (!identify::design_experiment(p, duration, rate, t, v, error)) return fail(err, error);
+  if (!identify::design_experiment(ps.arm, ps.amplifier.vmax, duration, rate, t, v, error)) return fail(err, error);
   Output sink(out);
   if (!sink.open_file(cmd.output, "--output", error)) return fail(err, error);
   const bool wrote = write_rows(
@@ -67,14 +67,15 @@ int run_experiment(const IdentifyCommand& cmd, const Parameters<double>& p, std:
       1);
   if (!wrote || !sink.commit(error)) return fail(err, error.empty() ? std::string("write failed") : error);
   err << "flatarm identify: experiment of " << g(duration) << " s at " << g(rate) << " Hz (" << t.size()
-      << " samples), |V| <= " << g(p.vmax) << " V; apply each voltage until the next sample and record "
+      << " samples), |V| <= " << g(ps.amplifier.vmax) << " V; apply each voltage until the next sample and record "
       << "t,voltage,theta,alpha\n";
   return kExitOk;
 }
 
 /// The parameter file: every key, the estimated ones preceded by their standard error.
-std::string parameter_file(const identify::Estimate& est, const std::string& data) {
-  std::string text = dump_toml(est.params);
+std::string parameter_file(const identify::Estimate& est, const Amplifier<double>& amplifier,
+                           const std::string& data) {
+  std::string text = dump_toml(ParameterSet<double>{est.params, amplifier});
   for (std::size_t k = 0; k < identify::kEstimated.size(); ++k) {
     const std::string key = std::string("\n") + field_name(identify::kEstimated[k]) + " = ";
     const std::size_t at = text.find(key);
@@ -126,7 +127,7 @@ bool draw(const identify::Recording& r, const sim::Simulation& s, const std::str
   return true;
 }
 
-int run_identify(const IdentifyCommand& cmd, const Parameters<double>& p, std::ostream& out,
+int run_identify(const IdentifyCommand& cmd, const ParameterSet<double>& ps, std::ostream& out,
                  std::ostream& err) {
   if (!cmd.duration.empty() || !cmd.rate.empty())
     return fail(err, "--duration and --rate go with --experiment");
@@ -138,7 +139,7 @@ int run_identify(const IdentifyCommand& cmd, const Parameters<double>& p, std::o
   identify::Recording r;
   if (!identify::read_recording(cmd.data, r, error)) return fail(err, error);
   identify::Estimate est;
-  if (!identify::estimate(r, p, est, error)) return fail(err, cmd.data + ": " + error);
+  if (!identify::estimate(r, ps.arm, est, error)) return fail(err, cmd.data + ": " + error);
   const sim::Simulation s = identify::resimulate(r, est.params);
   if (!s.ok()) return fail(err, "re-simulation failed: " + s.error->message, kExitInternal);
   double eth = 0, eal = 0;
@@ -157,7 +158,7 @@ int run_identify(const IdentifyCommand& cmd, const Parameters<double>& p, std::o
       return fail(err, error, kExitInternal);
     }
   }
-  const std::string text = parameter_file(est, cmd.data);
+  const std::string text = parameter_file(est, ps.amplifier, cmd.data);
   if (!sink.write(text.data(), text.size()) || !sink.commit(error)) {
     if (!png_temp.empty()) std::remove(png_temp.c_str());
     return fail(err, error.empty() ? std::string("write failed") : error);
@@ -177,7 +178,7 @@ int run_identify(const IdentifyCommand& cmd, const Parameters<double>& p, std::o
       << " left out: the motor at rest or reversing within the window (static friction unknown)\n";
   for (std::size_t k = 0; k < identify::kEstimated.size(); ++k)
     err << pre << field_name(identify::kEstimated[k]) << " = " << g(est.value[k], 6) << " +- "
-        << g(est.std_error[k], 2) << " (nominal " << g(field_value(p, identify::kEstimated[k]), 6) << ")\n";
+        << g(est.std_error[k], 2) << " (nominal " << g(field_value(ps.arm, identify::kEstimated[k]), 6) << ")\n";
   err << pre << "equation residuals RMS: motor " << g(f.motor_rms, 3) << " N m (of " << g(f.motor_scale, 3)
       << " N m driving torque), link " << g(f.link_rms, 3) << " N m (of " << g(f.link_scale, 3)
       << " N m spring torque); condition numbers " << g(f.condition, 3) << " (motor), "
@@ -188,16 +189,16 @@ int run_identify(const IdentifyCommand& cmd, const Parameters<double>& p, std::o
 }
 
 int run(const IdentifyCommand& cmd, std::ostream& out, std::ostream& err) {
-  Parameters<double> p;
+  ParameterSet<double> ps;
   std::string error;
-  if (!load_parameters(cmd.source, p, error) || !(error = check_parameters(p)).empty())
+  if (!load_parameters(cmd.source, ps, error) || !(error = check_parameters(ps)).empty())
     return fail(err, error);
   if (cmd.experiment) {
     if (!cmd.data.empty()) return fail(err, "--experiment takes no recording (got '" + cmd.data + "')");
     if (!cmd.plot.empty()) return fail(err, "--plot goes with a recording, not --experiment");
-    return run_experiment(cmd, p, out, err);
+    return run_experiment(cmd, ps, out, err);
   }
-  return run_identify(cmd, p, out, err);
+  return run_identify(cmd, ps, out, err);
 }
 
 }  // namespace

@@ -72,20 +72,21 @@ bool parse_x0(const std::string& text, sim::PlantState& x, std::string& error) {
 /// The plant: the planner's parameters, then --plant-params, then each --plant-set.
 bool plant_parameters(const SimulateCommand& cmd, const Plan& plan, Parameters<double>& p,
                       std::string& error) {
-  p = plan.params;
-  if (!cmd.plant.file.empty() && !load_toml_file(cmd.plant.file, p, error)) {
+  ParameterSet<double> set{plan.params, plan.amplifier};
+  if (!cmd.plant.file.empty() && !load_toml_file(cmd.plant.file, set, error)) {
     error = "--plant-params: " + error;
     return false;
   }
   for (const std::string& s : cmd.plant.sets)
-    if (!apply_set(s, p, error)) {
+    if (!apply_set(s, set, error)) {
       error.insert(0, "--plant-set: ");
       return false;
     }
-  if (std::string why = check_parameters(p); !why.empty()) {
+  if (std::string why = check_parameters(set); !why.empty()) {
     error = "plant " + why;
     return false;
   }
+  p = set.arm;
   return true;
 }
 
@@ -149,17 +150,8 @@ bool resolve(const SimulateCommand& cmd, Setup& s, std::string& error) {
 
 sim::Input make_input(const Setup& s) {
   if (!s.feedforward) return sim::zero_voltage();
-  if (s.plan.sequence.active) return sequence_feedforward_input(s.plan);
-  sim::Input in = sim::feedforward_input(s.plan.generator_d);
-  if (s.plan.scalar == ScalarType::Float) {
-    // The firmware's float feed-forward drives the plant (breakpoints from the double plan).
-    const Generatorf g = s.plan.generator_f;
-    in.value = [g](double t) {
-      Sample<float> f{};
-      g.sample(static_cast<float>(t), f);
-      return static_cast<double>(f.x.voltage);
-    };
-  }
+  // In the plan's arithmetic: a float plan drives the plant with the firmware's feed-forward.
+  sim::Input in = with_plan_feedforward(s.plan, [](const auto& ff) { return sim::feedforward_input(ff); });
   if (s.zoh) return sim::zero_order_hold(std::move(in), s.plan.t1, 1.0 / s.plan.rate, s.t_end);
   return in;
 }

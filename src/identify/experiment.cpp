@@ -15,9 +15,6 @@ namespace flatarm::identify {
 
 namespace {
 
-/// The amplifier limit the excitation keeps to (the only place this module reads it).
-double voltage_limit(const Parameters<double>& p) { return p.vmax; }
-
 /// Motor torque per volt at standstill, G = eta_g eta_m Kg Km / Rm.
 double torque_per_volt(const Parameters<double>& p) { return p.eta_g * p.eta_m * p.Kg * p.Km / p.Rm; }
 
@@ -39,8 +36,7 @@ struct Pattern {
   }
 };
 
-Pattern pattern(const Parameters<double>& p) {
-  const double vmax = voltage_limit(p);
+Pattern pattern(const Parameters<double>& p, double vmax) {
   const double high = vmax, low = 0.5 * (vmax + breakaway_worst(p));
   // T from the steady speed of the fastest plant (fc and b 30 % low): it travels at most
   // 0.45 rad in T.
@@ -54,8 +50,8 @@ Pattern pattern(const Parameters<double>& p) {
 
 }  // namespace
 
-double experiment_voltage(const Parameters<double>& nominal, double t) {
-  const Pattern pat = pattern(nominal);
+double experiment_voltage(const Parameters<double>& nominal, double vmax, double t) {
+  const Pattern pat = pattern(nominal, vmax);
   double s = std::fmod(std::fmax(t, 0.0), pat.period());
   for (const Block& b : pat.blocks) {
     if (s < b.half) return b.level;
@@ -67,7 +63,7 @@ double experiment_voltage(const Parameters<double>& nominal, double t) {
   return 0.0;
 }
 
-bool design_experiment(const Parameters<double>& nominal, double duration, double rate,
+bool design_experiment(const Parameters<double>& nominal, double vmax, double duration, double rate,
                        std::vector<double>& t, std::vector<double>& voltage, std::string& error) {
   if (!(duration > 0) || !std::isfinite(duration) || duration > 3600) {
     error = "--duration must be in (0, 3600] s";
@@ -77,8 +73,8 @@ bool design_experiment(const Parameters<double>& nominal, double duration, doubl
     error = "--rate must be in [100, 1e6] Hz (the filter needs several samples per 4 ms)";
     return false;
   }
-  if (!(voltage_limit(nominal) > 1.05 * breakaway_worst(nominal))) {
-    error = "vmax = " + std::to_string(voltage_limit(nominal)) +
+  if (!(vmax > 1.05 * breakaway_worst(nominal))) {
+    error = "vmax = " + std::to_string(vmax) +
             " V cannot make the motor slide when fc is 30 % above nominal (needs > " +
             std::to_string(1.05 * breakaway_worst(nominal)) + " V)";
     return false;
@@ -88,7 +84,7 @@ bool design_experiment(const Parameters<double>& nominal, double duration, doubl
   voltage.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     t[i] = static_cast<double>(i) / rate;
-    voltage[i] = experiment_voltage(nominal, t[i]);
+    voltage[i] = experiment_voltage(nominal, vmax, t[i]);
   }
   return true;
 }

@@ -25,14 +25,14 @@ namespace flatarm::identify {
 inline constexpr double kDefaultDuration = 30.0;
 inline constexpr double kDefaultRate = 1000.0;
 
-/// The excitation's voltage at time t >= 0 for the nominal parameters (a piecewise-constant
-/// pattern; see experiment.cpp for its design).
-double experiment_voltage(const Parameters<double>& nominal, double t);
+/// The excitation's voltage at time t >= 0 for the nominal parameters and the amplifier's
+/// voltage limit vmax (a piecewise-constant pattern; see experiment.cpp for its design).
+double experiment_voltage(const Parameters<double>& nominal, double vmax, double t);
 
 /// The excitation sampled at t_k = k / rate for t_k < duration, to be held (zero-order hold)
 /// until the next sample. False with a message when the duration or rate is unusable or the
 /// amplifier limit is too low to make the motor slip.
-bool design_experiment(const Parameters<double>& nominal, double duration, double rate,
+bool design_experiment(const Parameters<double>& nominal, double vmax, double duration, double rate,
                        std::vector<double>& t, std::vector<double>& voltage, std::string& error);
 
 // ---------------------------------------------------------------------------------------------

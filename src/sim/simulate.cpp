@@ -398,11 +398,11 @@ Simulation run_simulation(const Parameters<double>& plant, const Input& input, c
                           double t0, double t_end, const Options& options, const SampleStream* stream) {
   const auto start = std::chrono::steady_clock::now();
   Simulation out;
-  const ParamCheck check = validate(plant);
+  const Status check = validate(plant);
   if (!check.ok()) {
-    out.error =
-        SimError{ErrorCode::InvalidParameter,
-                 std::string("plant parameter ") + field_name(check.field) + " " + describe(check.error)};
+    out.error = SimError{
+        ErrorCode::InvalidParameter,
+        std::string("plant parameter ") + field_name(check.field) + " " + describe(check.result), 0, check};
     return out;
   }
   std::string why = check_inputs(input, x0, t0, t_end, options);

@@ -44,17 +44,22 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
   struct Bad {
     Field field;
     S value;
-    ParamError error;
+    Result error;
   };
   const Bad bad[] = {
-      {Field::m, S(-0.4), ParamError::NotPositive},    {Field::Ks, S(0), ParamError::NotPositive},
-      {Field::h, inf, ParamError::NotFinite},          {Field::Km, nan, ParamError::NotFinite},
-      {Field::Kg, S(-0.0), ParamError::NotPositive},   {Field::Jh, -inf, ParamError::NotFinite},
-      {Field::JL, S(-1e-30), ParamError::NotPositive}, {Field::Rm, S(0), ParamError::NotPositive},
-      {Field::b, S(-1e-9), ParamError::Negative},      {Field::fc, nan, ParamError::NotFinite},
-      {Field::g, -inf, ParamError::NotFinite},         {Field::eta_g, S(1.0001), ParamError::NotEfficiency},
-      {Field::eta_m, S(0), ParamError::NotEfficiency}, {Field::vmax, S(0), ParamError::NotPositive},
-      {Field::imax, S(-3), ParamError::NotPositive},
+      {Field::m, S(-0.4), Result::ParameterNotPositive},
+      {Field::Ks, S(0), Result::ParameterNotPositive},
+      {Field::h, inf, Result::ParameterNotFinite},
+      {Field::Km, nan, Result::ParameterNotFinite},
+      {Field::Kg, S(-0.0), Result::ParameterNotPositive},
+      {Field::Jh, -inf, Result::ParameterNotFinite},
+      {Field::JL, S(-1e-30), Result::ParameterNotPositive},
+      {Field::Rm, S(0), Result::ParameterNotPositive},
+      {Field::b, S(-1e-9), Result::ParameterNegative},
+      {Field::fc, nan, Result::ParameterNotFinite},
+      {Field::g, -inf, Result::ParameterNotFinite},
+      {Field::eta_g, S(1.0001), Result::ParameterNotEfficiency},
+      {Field::eta_m, S(0), Result::ParameterNotEfficiency},
   };
   for (const auto& c : bad) {
     SCOPED_TRACE(field_name(c.field));
@@ -62,11 +67,20 @@ TYPED_TEST(BadInputApi, EveryRuleViolationNamesItsField) {
     field_ref(p, c.field) = c.value;
     Generator<S> g = planned<S>();
     const Status st = g.plan_rest_to_rest(p, S(0), S(0.06), S(0), S(1));
-    EXPECT_EQ(st.result, Result::InvalidParameter);
-    EXPECT_EQ(st.param.field, c.field);
-    EXPECT_EQ(st.param.error, c.error);
+    EXPECT_EQ(st.result, c.error);
+    EXPECT_EQ(st.field, c.field);
+    EXPECT_TRUE(is_parameter_error(st.result));
     EXPECT_FALSE(st.ok());
     expect_unchanged(g);
+  }
+  // The amplifier's limits are not the generator's input; they are validated with the limits.
+  for (const auto& c : {Bad{Field::vmax, S(0), Result::ParameterNotPositive},
+                        Bad{Field::imax, S(-3), Result::ParameterNotPositive}}) {
+    ParameterSet<S> set{};
+    field_ref(set, c.field) = c.value;
+    const Status st = validate(set);
+    EXPECT_EQ(st.result, c.error);
+    EXPECT_EQ(st.field, c.field);
   }
 }
 
@@ -100,11 +114,12 @@ TYPED_TEST(BadInputApi, BadTimesAndBoundaries) {
 
 TYPED_TEST(BadInputApi, DerivativeThatOverflowsAfterScalingIsRefused) {
   using S = TypeParam;
-  // y'''' = 1e30 (float) / 1e300 (double) over a long move: T^4 y'''' is not representable.
+  // y'''' = 1e30 (float) / 1e300 (double) over a long move: T^4 y'''' is not representable, and the
+  // Status says it is the polynomial (every input is finite).
   typename Generator<S>::Boundary from{}, to{};
   from[4] = std::is_same_v<S, float> ? S(1e30) : S(1e300);
   Generator<S> g = planned<S>();
-  EXPECT_EQ(g.plan(Parameters<S>::table1(), from, to, S(0), S(1e3)).result, Result::NonFiniteBoundary);
+  EXPECT_EQ(g.plan(Parameters<S>::table1(), from, to, S(0), S(1e3)).result, Result::PolynomialOutOfRange);
   expect_unchanged(g);
 }
 

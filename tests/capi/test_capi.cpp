@@ -113,7 +113,7 @@ TYPED_TEST(CApiTest, DefaultParametersAreTable1) {
   typename C<S>::Params p;
   std::memset(&p, 0xff, sizeof p);
   C<S>::params_default(&p);
-  const Parameters<S> t = Parameters<S>::table1();
+  const ParameterSet<S> t{};  // Table 1 and the amplifier
   for (const auto& info : kFields)
     EXPECT_EQ(bits(member(p, info.field)), bits(field_value(t, info.field))) << info.name;
   flatarm_param_check bad{FLATARM_FIELD_M, FLATARM_PARAM_NOT_FINITE};
@@ -283,7 +283,8 @@ TEST(CApi, CodesHaveTheCppText) {
   EXPECT_STREQ(flatarm_result_name(FLATARM_OK), describe(Result::Ok));
   EXPECT_STREQ(flatarm_result_name(FLATARM_EMPTY_INTERVAL), describe(Result::EmptyInterval));
   EXPECT_STREQ(flatarm_result_name(FLATARM_NULL_ARGUMENT), "null argument");
-  EXPECT_STREQ(flatarm_param_error_name(FLATARM_PARAM_NOT_EFFICIENCY), describe(ParamError::NotEfficiency));
+  EXPECT_STREQ(flatarm_param_error_name(FLATARM_PARAM_NOT_EFFICIENCY),
+               describe(Result::ParameterNotEfficiency));
   EXPECT_STREQ(flatarm_field_name(FLATARM_FIELD_ETA_M), "eta_m");
   EXPECT_STREQ(flatarm_field_name(FLATARM_FIELD_NONE), "none");
 }

@@ -6,7 +6,7 @@ add_library(flatarm_cli_test_support INTERFACE)
 target_include_directories(flatarm_cli_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flatarm_cli_test_support INTERFACE flatarm_cli_lib flatarm_test_support)
 
-add_executable(test_cli test_plan.cpp test_params.cpp test_errors.cpp)
+add_executable(test_cli test_plan.cpp test_params.cpp test_errors.cpp test_range.cpp)
 target_link_libraries(test_cli PRIVATE flatarm_cli_test_support)
 gtest_discover_tests(test_cli PROPERTIES LABELS cli)
 
@@ -36,3 +36,8 @@ flatarm_cli_exe_test(disk_full ARGS "plan|--to|0.06|--duration|1" SHELL_REDIRECT
   STDERR "cannot write")
 flatarm_cli_exe_test(disk_full_output ARGS "plan|--to|0.06|--duration|1|--output|/dev/full" STATUS 1
   STDOUT "^$" STDERR "--output '/dev/full': write failed")
+flatarm_cli_exe_test(derived_out_of_range ARGS "plan|--to|0.06|--duration|1|--set|m=1e300|--set|h=1e10" STATUS 2
+  STDOUT "^$" STDERR "m g h is out of range")
+flatarm_cli_exe_test(derived_out_of_range_float
+  ARGS "plan|--to|1|--duration|1|--scalar|float|--set|Jh=3e38" STATUS 2 STDOUT "^$"
+  STDERR "feed-forward torque, current or voltage of the move overflows in float")

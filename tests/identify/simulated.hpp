@@ -12,6 +12,9 @@ namespace flatarm::identify::testing {
 
 inline constexpr double kCount = 2 * 3.14159265358979323846 / 4096;
 
+/// The amplifier's voltage limit the experiments keep to (Table 1's amplifier, UPM-1503).
+inline constexpr double kVmax = Amplifier<double>{}.vmax;
+
 inline double quantize(double x, double step) { return step > 0 ? step * std::round(x / step) : x; }
 
 /// The experiment designed for `nominal` applied to `plant`; quantization step `step` (0: none).
@@ -19,7 +22,7 @@ inline Recording simulated_recording(const Parameters<double>& nominal, const Pa
                                      double duration, double rate = 1000, double step = kCount) {
   Recording r;
   std::string error;
-  if (!design_experiment(nominal, duration, rate, r.t, r.voltage, error)) throw std::runtime_error(error);
+  if (!design_experiment(nominal, kVmax, duration, rate, r.t, r.voltage, error)) throw std::runtime_error(error);
   sim::Options opt;
   opt.output_times = r.t;
   opt.rtol = 1e-9;

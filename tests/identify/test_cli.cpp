@@ -100,14 +100,15 @@ TEST_F(IdentifyCli, EstimateReadsBack) {
   EXPECT_NE(text.find("# identified from " + data + ": standard error"), std::string::npos) << text;
   const auto back = test::run_cli({"params", "--params", out});
   ASSERT_EQ(back.status, 0) << back.err;
-  Parameters<double> p;
+  ParameterSet<double> ps;
   std::string error;
-  ASSERT_TRUE(cli::load_toml(back.out, "back", p, error)) << error;
+  ASSERT_TRUE(cli::load_toml(back.out, "back", ps, error)) << error;
+  const Parameters<double>& p = ps.arm;
   for (const Field f : kEstimated)
     EXPECT_NEAR(field_value(p, f) / field_value(plant, f), 1.0,
                 f == Field::Ks || f == Field::JL || f == Field::m ? 0.01 : 0.05)
         << field_name(f);
-  EXPECT_EQ(p.imax, 2.5);
+  EXPECT_EQ(ps.amplifier.imax, 2.5);
   EXPECT_EQ(p.h, nominal.h);
   EXPECT_EQ(p.Rm, nominal.Rm);
 }

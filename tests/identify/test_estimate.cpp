@@ -86,7 +86,7 @@ TEST(IdentifyEstimate, NonUniformTime) {
   const Parameters<double> nominal;
   Recording grid;
   std::string error;
-  ASSERT_TRUE(design_experiment(nominal, 6.0, 1000, grid.t, grid.voltage, error)) << error;
+  ASSERT_TRUE(design_experiment(nominal, kVmax, 6.0, 1000, grid.t, grid.voltage, error)) << error;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-3e-4, 3e-4);
   for (std::size_t k = 1; k + 1 < grid.size(); ++k) grid.t[k] += jitter(rng);
@@ -120,7 +120,7 @@ TEST(IdentifyExperiment, BoundsOnNominalAndOffPlants) {
       thmax = std::fmax(thmax, r.theta[k]);
     }
     EXPECT_LT(ymax, 3.14159265358979 / 2) << "plant Ks " << e[0];
-    EXPECT_LE(vmax, nominal.vmax);
+    EXPECT_LE(vmax, kVmax);
     EXPECT_GT(thmax, 0.1);
     EXPECT_LT(thmin, -0.1);
   }
@@ -130,10 +130,9 @@ TEST(IdentifyExperiment, RejectsUnusableSettings) {
   Parameters<double> p;
   std::vector<double> t, v;
   std::string error;
-  EXPECT_FALSE(design_experiment(p, 0.0, 1000, t, v, error));
-  EXPECT_FALSE(design_experiment(p, 10.0, 10, t, v, error));
-  p.vmax = 8;  // below what fc needs to break away
-  EXPECT_FALSE(design_experiment(p, 10.0, 1000, t, v, error));
+  EXPECT_FALSE(design_experiment(p, kVmax, 0.0, 1000, t, v, error));
+  EXPECT_FALSE(design_experiment(p, kVmax, 10.0, 10, t, v, error));
+  EXPECT_FALSE(design_experiment(p, 8.0, 10.0, 1000, t, v, error));  // 8 V: below what fc needs to break away
   EXPECT_NE(error.find("vmax"), std::string::npos) << error;
 }
 
