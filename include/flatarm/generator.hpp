@@ -238,13 +238,8 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
     for (int k = 0; k < (N > kJetOrder ? N : kJetOrder); ++k) gp *= g;
     const Scalar Y = KS * B * gp;
     const Scalar U = Y > Scalar(1) ? Y : Scalar(1);
-    // The inverse's terms per U^2 (see detail::inverse_bound): independent of the move.
-    const Scalar A = std::fabs(md.alpha_per_sin), Bd = md.alpha_per_yddot, G = std::fabs(md.mgh) + md.JL;
-    const Scalar rate = Scalar(1) + A + Bd;
-    const Scalar torque = md.Jh * (Scalar(1) + A + rate) + md.b * rate + G + md.fc;
-    const Scalar C =
-        Scalar(1) + G * md.inv_Ks + (md.amps_per_nm + md.volts_per_nm) * torque + md.k_emf * rate;
-    return probe == Scalar(0) && std::isfinite(C * U * U);
+    // The inverse's terms per U^2 (see detail::inverse_bound) are the model's range_gain.
+    return probe == Scalar(0) && std::isfinite(md.range_gain * U * U);
   }
 };
 

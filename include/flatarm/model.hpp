@@ -35,6 +35,9 @@ struct Model {
   Scalar alpha_per_sin{};    ///< mgh/Ks: alpha = alpha_per_sin sin y - alpha_per_yddot y''
   Scalar alpha_per_yddot{};  ///< JL/Ks
   Scalar volts_per_nm{};     ///< Rm/(eta_g eta_m Kg Km): resistive voltage per motor-side torque
+  /// Bound of the inverse's terms per U^2 when every |y^(r)| <= U >= 1 (Generator's cheap range
+  /// check before a build): depends on the model only, so it is formed here, once.
+  Scalar range_gain{};
 
   /// Precomputes from validated parameters, unchecked (see make()).
   static constexpr Model from(const Parameters<Scalar>& p) noexcept {
@@ -52,6 +55,11 @@ struct Model {
     out.alpha_per_sin = out.mgh * out.inv_Ks;
     out.alpha_per_yddot = out.JL * out.inv_Ks;
     out.volts_per_nm = out.Rm * out.amps_per_nm;
+    // The terms of detail::inverse_bound (generator.hpp) per U^2.
+    const Scalar A = std::fabs(out.alpha_per_sin), G = std::fabs(out.mgh) + out.JL;
+    const Scalar rate = Scalar(1) + A + out.alpha_per_yddot;
+    const Scalar torque = out.Jh * (Scalar(1) + A + rate) + out.b * rate + G + out.fc;
+    out.range_gain = Scalar(1) + G * out.inv_Ks + (out.amps_per_nm + out.volts_per_nm) * torque + out.k_emf * rate;
     return out;
   }
 
@@ -66,7 +74,7 @@ struct Model {
     // One test for the usual case: v * 0 is 0 for finite v, NaN for infinite v; a flushed
     // constant is caught by the products below. The rare failure is named out of line.
     const Scalar probe = (md.mgh + md.inv_Ks + md.alpha_per_sin + md.alpha_per_yddot + md.k_emf +
-                          md.amps_per_nm + md.volts_per_nm) *
+                          md.amps_per_nm + md.volts_per_nm + md.range_gain) *
                          Scalar(0);
     const bool gravity = p.g != Scalar(0) && p.h != Scalar(0);
     if (!(probe == Scalar(0)) || (gravity && (md.mgh == Scalar(0) || md.alpha_per_sin == Scalar(0))) ||

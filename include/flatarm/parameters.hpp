@@ -6,6 +6,7 @@
 ///      Gravity and Joint Friction".
 
 #include <cmath>
+#include <limits>
 #include <cstddef>
 
 #include "flatarm/field.hpp"
@@ -123,12 +124,33 @@ constexpr Status validate_fields(const T& p, std::size_t begin, std::size_t end)
   return {};
 }
 
+/// `rule` holds for v, without branches (NaN fails every comparison, infinity the bound).
+template <Rule rule, class Scalar>
+constexpr bool rule_holds(Scalar v) noexcept {
+  constexpr Scalar big = std::numeric_limits<Scalar>::max();
+  if constexpr (rule == Rule::Finite) return (v >= -big) & (v <= big);
+  if constexpr (rule == Rule::Positive) return (v > Scalar(0)) & (v <= big);
+  if constexpr (rule == Rule::NonNegative) return (v >= Scalar(0)) & (v <= big);
+  if constexpr (rule == Rule::Efficiency) return (v > Scalar(0)) & (v <= Scalar(1));
+  return false;
+}
+
+/// Every physical field holds its rule: one branch-free pass for the usual, valid case (the
+/// field-by-field walk of validate_fields then only names a failure).
+template <class Scalar>
+constexpr bool all_rules_hold(const Parameters<Scalar>& p) noexcept {
+#define FLATARM_FIELD_HOLDS(name, def, unit, text, rule) &rule_holds<Rule::rule>(p.name)
+  return (true FLATARM_PARAMETER_FIELDS(FLATARM_FIELD_HOLDS)) != 0;
+#undef FLATARM_FIELD_HOLDS
+}
+
 /// Validates every field against its rule (non-finite values, non-positive masses, inertias,
 /// stiffness, resistance, gear ratio and motor constant, negative friction, efficiencies
 /// outside (0, 1]); reports the first bad one in table order, with its field. The quantities
 /// derived from valid parameters are checked by Model::make (model.hpp).
 template <class Scalar>
 constexpr Status validate(const Parameters<Scalar>& p) noexcept {
+  if (all_rules_hold(p)) return {};
   return validate_fields(p, 0, kParameterCount);
 }
 
