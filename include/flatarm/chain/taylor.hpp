@@ -10,6 +10,7 @@
 /// constant matrices, sin/cos and the rotation about z. D = 0 is plain arithmetic.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross
 #include <array>
 #include <cmath>
 
