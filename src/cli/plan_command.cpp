@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "chain_plan.hpp"
 #include "command.hpp"
 #include "feedforward_csv.hpp"
 #include "plan_limits.hpp"
@@ -16,6 +17,7 @@ namespace {
 struct PlanCommand {
   PlanOptions plan;
   std::string output;
+  ChainPlanOptions chain;  ///< --robot, --joints, --gravity (chain_plan.hpp)
 };
 
 /// Samples in Scalar at the grid's times (computed in double, then rounded once to Scalar).
@@ -30,6 +32,7 @@ bool write_samples(const Plan& plan, Output& sink) {
 }
 
 int run_plan(const PlanCommand& cmd, std::ostream& out, std::ostream& err) {
+  if (chain_plan_requested(cmd.chain)) return run_chain_plan(cmd.plan, cmd.chain, cmd.output, out, err);
   Plan plan;
   std::string error;
   if (!resolve_plan(cmd.plan, plan, error)) {
@@ -61,6 +64,7 @@ void add_plan_command(CLI::App& app, Commands& commands) {
   CLI::App* sub = app.add_subcommand("plan", "write the feed-forward of a move as CSV");
   add_plan_options(*sub, cmd->plan);
   add_output_option(*sub, cmd->output);
+  add_chain_plan_options(*sub, cmd->chain);
   commands.add(sub, [cmd](std::ostream& out, std::ostream& err) { return run_plan(*cmd, out, err); });
 }
 
