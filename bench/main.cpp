@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_config.hpp"
+#include "chain.hpp"
 #include "distribution.hpp"
 #include "flatarm/batch.hpp"
 #include "flatarm/generator.hpp"
@@ -250,8 +251,11 @@ int main(int argc, char** argv) {
   else
     std::printf("\n  simulator: not measured (%s)\n", sim.why.c_str());
 
+  const fb::ChainBench chain = fb::chain_bench(tb, opt.quick);  // bench/chain.cpp
+
   if (!opt.json.empty()) {
     fb::Report r;
+    fb::report_chain(r, chain);
     r.number("sample_double_min_ns", sd.min);
     r.number("sample_double_median_ns", sd.median);
     r.number("sample_double_p99_ns", sd.p99);

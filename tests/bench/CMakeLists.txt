@@ -10,6 +10,9 @@ if(FLATARM_BUILD_BENCH)
   if(NOT TARGET flatarm_sim)
     set(_nullable "simulate_paper_ms,simulate_paper_steps")
   endif()
+  if(NOT TARGET flatarm_urdf)  # the chain's figures need the URDF reader (built with the CLI)
+    string(APPEND _nullable ",chain1_sample_ns,chain2_sample_ns,chain6_sample_ns,chain6_float_sample_ns,kdl6_rne_ns")
+  endif()
   add_test(NAME bench.quick_json
            COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:flatarm_bench>
                    -DJSON=${CMAKE_CURRENT_BINARY_DIR}/bench_quick.json -DNULLABLE=${_nullable}

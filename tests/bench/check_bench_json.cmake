@@ -19,7 +19,8 @@ endif()
 
 set(numbers sample_double_median_ns sample_double_p999_ns sample_double_max_ns sample_float_median_ns
             floor_median_ns sample_over_floor plan_median_ns batch_double_ns_per_sample
-            batch_float_ns_per_sample simulate_paper_ms)
+            batch_float_ns_per_sample simulate_paper_ms
+            chain1_sample_ns chain2_sample_ns chain6_sample_ns chain6_float_sample_ns kdl6_rne_ns)
 set(strings compiler flags cpu_model)
 foreach(key IN LISTS numbers strings)
   string(JSON t ERROR_VARIABLE missing TYPE "${doc}" ${key})
