@@ -55,3 +55,14 @@ add_executable(size_probe size_probe.c)
 target_link_libraries(size_probe PRIVATE fw_move)
 target_link_options(size_probe PRIVATE -T${_ld} -nostartfiles -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/size_probe.map)
 set_target_properties(size_probe PROPERTIES SUFFIX .elf LINK_DEPENDS ${_ld} LINKER_LANGUAGE C)
+
+# --- The two-joint elastic chain (chain2.c, chain2_move.cpp; tools/firmware-check-chain) ----
+# The chain's core uses Eigen (header-only, fixed size, EIGEN_NO_MALLOC).
+find_path(FLATARM_FW_EIGEN_DIR Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH)
+add_library(fw_chain2 STATIC chain2_move.cpp)
+target_include_directories(fw_chain2 SYSTEM PRIVATE ${FLATARM_FW_EIGEN_DIR})
+target_link_libraries(fw_chain2 PUBLIC fw_flags m)
+add_executable(chain2 chain2.c startup.c semihosting.c)
+target_link_libraries(chain2 PRIVATE fw_chain2)
+target_link_options(chain2 PRIVATE -T${_ld} -nostartfiles -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/chain2.map)
+set_target_properties(chain2 PROPERTIES SUFFIX .elf LINK_DEPENDS ${_ld} LINKER_LANGUAGE C)
