@@ -117,9 +117,9 @@ void flatness_identity(const std::string& stem, const std::array<double, N>& fro
       const double lhs = dr.Jh * th2 - spring, rhs = x.torque - dr.b * th1 - dr.fc * sgn;
       const double scale =
           std::fabs(dr.Jh * th2) + std::fabs(spring) + std::fabs(x.torque) + std::fabs(dr.b * th1);
-      EXPECT_NEAR(lhs, rhs, 1e-9 * scale) << "motor " << j << " t " << t;
-      EXPECT_NEAR(x.theta_dot, th1, 1e-9 * (std::fabs(th1) + 1e-3)) << "theta' " << j << " t " << t;
-      EXPECT_NEAR(x.alpha_dot, al1, 1e-9 * (std::fabs(al1) + 1e-6)) << "alpha' " << j << " t " << t;
+      EXPECT_NEAR(lhs, rhs, 1e-10 * scale) << "motor " << j << " t " << t;
+      EXPECT_NEAR(x.theta_dot, th1, 1e-10 * (std::fabs(th1) + 1e-3)) << "theta' " << j << " t " << t;
+      EXPECT_NEAR(x.alpha_dot, al1, 1e-10 * (std::fabs(al1) + 1e-6)) << "alpha' " << j << " t " << t;
       EXPECT_NEAR(x.theta, q[j] - x.alpha, 1e-15 * (1 + std::fabs(q[j]))) << "alpha = q - theta";
       // Amplifier: tau = eta_g eta_m Kg Km i, V = Rm i + Kg Km theta'.
       EXPECT_NEAR_REL(x.torque, dr.eta_g * dr.eta_m * dr.Kg * dr.Km * x.current, 1e-13);
