@@ -1,15 +1,6 @@
 # The elastic chain: core (Newton-Euler in Taylor arithmetic) against KDL, SymPy and finite
 # differences, the URDF reader, the N = 1 chain against the single link, and the real-time
 # build. KDL (liborocos-kdl-dev) and urdfdom are test-only dependencies here.
-find_package(orocos_kdl CONFIG REQUIRED)
-find_package(urdfdom CONFIG REQUIRED)
-
-add_executable(test_chain test_chain_kdl.cpp test_chain_model.cpp test_chain_sympy.cpp test_chain_urdf.cpp)
-target_include_directories(test_chain SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(test_chain PRIVATE flatarm_test_support flatarm_alloc_counter flatarm_urdf
-                                         urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
-target_compile_definitions(test_chain PRIVATE FLATARM_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/examples/robots")
-gtest_discover_tests(test_chain PROPERTIES LABELS chain)
 
 # The real-time contract for the chain generator.
 add_executable(chain_rt_build chain_rt_build.cpp)
@@ -25,3 +16,17 @@ if(FLATARM_SYSTEM_PYTHON)
   set_tests_properties(derivation.chain2 PROPERTIES LABELS "derivation;chain" PASS_REGULAR_EXPRESSION
                                                     "derivation: [0-9]+ passed, 0 failed")
 endif()
+
+# The rest reads the example robots through flatarm_urdf (built with the CLI, src/urdf).
+if(NOT TARGET flatarm_urdf)
+  return()
+endif()
+find_package(orocos_kdl CONFIG REQUIRED)
+find_package(urdfdom CONFIG REQUIRED)
+
+add_executable(test_chain test_chain_kdl.cpp test_chain_model.cpp test_chain_sympy.cpp test_chain_urdf.cpp)
+target_include_directories(test_chain SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(test_chain PRIVATE flatarm_test_support flatarm_alloc_counter flatarm_urdf
+                                         urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
+target_compile_definitions(test_chain PRIVATE FLATARM_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/examples/robots")
+gtest_discover_tests(test_chain PROPERTIES LABELS chain)

@@ -9,10 +9,14 @@ l1 long. q2 is relative to link 1.
   tau_L = d/dt dL/dq' - dL/dq,   L = kinetic - potential energy,
 and tau_L', tau_L'' by differentiating in t with q(t) symbolic (q up to q'''').
 
-Run:  python3 tools/derivation/chain2.py           checks that the generated header is current
+Run:  python3 tools/derivation/chain2.py           checks the generated header against the
+                                                   derivation (numerically: any SymPy version)
       python3 tools/derivation/chain2.py --write   regenerates tests/chain/sympy_two_link.hpp
 """
+import math
 import pathlib
+import random
+import re
 import sys
 
 import sympy as sp
@@ -96,12 +100,39 @@ def header_text():
     return "\n".join(lines)
 
 
-text = header_text()
+def header_matches(text, trials=20):
+    """Evaluates the header's C expressions (valid Python with math's cos, sin, pow) and the
+    derivation at random arms and jets; True when they agree to 1e-12 relative."""
+    params = [m1, m2, c1, c2, l1, I1, I2, g]
+    jets = [Q[i][r] for i in range(2) for r in range(5)]
+    fresh = sp.lambdify(params + jets, [flat[r][j] for r in range(3) for j in range(2)], "math")
+    decl = re.compile(r"^\s*(?:\[\[maybe_unused\]\] )?const double (\w+) = (.*);$")
+    assign = re.compile(r"^\s*out\[(\d)\]\[(\d)\] = (.*);$")
+    rng = random.Random(7)
+    for _ in range(trials):
+        values = [rng.uniform(0.1, 2.0) for _ in params] + [rng.uniform(-3.0, 3.0) for _ in jets]
+        env = {"cos": math.cos, "sin": math.sin, "pow": math.pow}
+        env.update({str(s): v for s, v in zip(params + jets, values)})
+        out = {}
+        for line in text.splitlines():
+            if (m := decl.match(line)) and not m.group(2).startswith(("a.", "y[")):
+                env[m.group(1)] = eval(m.group(2), env)  # noqa: S307 (our own generated file)
+            elif m := assign.match(line):
+                out[(int(m.group(1)), int(m.group(2)))] = eval(m.group(3), env)  # noqa: S307
+        ref = fresh(*values)
+        if len(out) != 6:
+            return False
+        scale = max(1.0, max(abs(v) for v in ref))
+        if any(abs(out[(k // 2, k % 2)] - ref[k]) > 1e-12 * scale for k in range(6)):
+            return False
+    return True
+
+
 if "--write" in sys.argv:
-    HEADER.write_text(text)
+    HEADER.write_text(header_text())
     print(f"wrote {HEADER}")
-current = HEADER.exists() and HEADER.read_text() == text
-check("tests/chain/sympy_two_link.hpp is current (run with --write)", current)
+check("tests/chain/sympy_two_link.hpp matches the derivation (else run with --write)",
+      HEADER.exists() and header_matches(HEADER.read_text()))
 passed = sum(checks)
 print(f"derivation: {passed} passed, {len(checks) - passed} failed")
 sys.exit(0 if passed == len(checks) else 1)
