@@ -258,3 +258,52 @@ TYPED_TEST(ChainSingleLink, InvalidDescriptionNamesJointAndKeyAndLeavesThePlanUn
 
 }  // namespace
 }  // namespace flatarm
+
+namespace flatarm {
+namespace {
+
+/// The float generator follows the double one on the six-joint arm to float's round-off,
+/// relative to each output's range over the move.
+TEST(ChainModel, FloatFollowsDoubleSixJoint) {
+  const auto d = urdf::description<6>(test::load_robot("six_joint"));
+  const std::array<double, 6> a{0, -1.2, 0.6, -0.9, 0.3, 0}, b{1.0, -0.4, 1.3, -1.8, 1.1, 0.7};
+  chain::ChainGenerator<double, 6> gd;
+  chain::ChainGenerator<float, 6> gf;
+  ASSERT_TRUE(gd.plan_rest_to_rest(d, a, b, 0.0, 2.0).ok());
+  std::array<float, 6> af{}, bf{};
+  for (int j = 0; j < 6; ++j) {
+    af[j] = float(a[j]);
+    bf[j] = float(b[j]);
+  }
+  ASSERT_TRUE(gf.plan_rest_to_rest(chain::cast<float>(d), af, bf, 0.f, 2.f).ok());
+  std::vector<std::array<double, 6 * 6>> rd, rf;
+  for (int k = 0; k <= 400; ++k) {
+    chain::ChainSample<double, 6> sd{};
+    chain::ChainSample<float, 6> sf{};
+    gd.sample(double(float(k * 0.005)), sd);
+    gf.sample(float(k * 0.005), sf);
+    std::array<double, 36> x{}, y{};
+    for (int j = 0; j < 6; ++j) {
+      const auto& u = sd.x.joints[j];
+      const auto& v = sf.x.joints[j];
+      x[6 * j + 0] = u.theta, y[6 * j + 0] = v.theta;
+      x[6 * j + 1] = u.theta_dot, y[6 * j + 1] = v.theta_dot;
+      x[6 * j + 2] = u.alpha, y[6 * j + 2] = v.alpha;
+      x[6 * j + 3] = u.alpha_dot, y[6 * j + 3] = v.alpha_dot;
+      x[6 * j + 4] = u.torque, y[6 * j + 4] = v.torque;
+      x[6 * j + 5] = u.voltage, y[6 * j + 5] = v.voltage;
+    }
+    rd.push_back(x);
+    rf.push_back(y);
+  }
+  for (int c = 0; c < 36; ++c) {
+    double scale = 0;
+    for (const auto& r : rd) scale = std::fmax(scale, std::fabs(r[c]));
+    for (std::size_t k = 0; k < rd.size(); ++k)
+      ASSERT_NEAR(rf[k][c], rd[k][c], 1e-4 * scale)
+          << "joint " << c / 6 << " output " << c % 6 << " sample " << k;
+  }
+}
+
+}  // namespace
+}  // namespace flatarm
