@@ -230,6 +230,12 @@ int run_chain_plan(const PlanOptions& plan, const ChainPlanOptions& chain, const
   if (!parse_times(plan, times, error)) return fail(error);
   SampleGrid grid;
   if (!make_grid(times.t1, times.t2 + times.hold, times.rate, grid, error)) return fail(error);
+  // The single link's cap is on rows of 12 fields; a chain's rows are 1 + 11 N fields wide.
+  const double fields = static_cast<double>(grid.count) * (1.0 + 11.0 * n);
+  if (fields > kMaxSamples * 12.0)
+    return fail("the move would have " + std::to_string(grid.count) + " rows of " +
+                std::to_string(1 + 11 * n) +
+                " fields, more than the limit of 1.2e9 fields: lower --rate or shorten the move");
   const std::string head = header(robot);
   return urdf::with_joint_count(n, [&](auto count) -> int {
     constexpr int N = decltype(count)::value;

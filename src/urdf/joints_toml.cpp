@@ -196,6 +196,9 @@ bool apply_joint_set(std::string_view assignment, Robot& robot, std::string& err
 }
 
 std::string check_robot(const Robot& robot, bool as_float) {
+  if (robot.joints.empty() || robot.size() > kMaxJoints)
+    return "the chain has " + std::to_string(robot.size()) + " joints; 1 to " + std::to_string(kMaxJoints) +
+           " are supported";
   for (const ChainJoint& j : robot.joints) {
     ChainJoint copy = j;
     for (const Field f : chain::kDriveFields) {

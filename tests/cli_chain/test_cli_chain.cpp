@@ -136,6 +136,9 @@ TEST(CliChain, BadInputExitsTwoAndWritesNothing) {
       {{"plan", "--robot", two, "--joints", two_j, "--to", "1,1", "--duration", "1", "--min-time"},
        "--min-time does not apply to a chain"},
       {{"plan", "--robot", two, "--to", "1,1", "--duration", "1"}, "--robot needs --joints"},
+      {{"plan", "--robot", robot("six_joint.urdf"), "--joints", robot("six_joint.toml"), "--to",
+        "1,1,1,1,1,1", "--duration", "1", "--rate", "2e7"},
+       "more than the limit of 1.2e9 fields"},
       {{"plan", "--robot", (dir / "none.urdf").string(), "--joints", two_j, "--to", "1,1", "--duration", "1"},
        "cannot read"},
   };
