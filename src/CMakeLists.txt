@@ -10,5 +10,6 @@ if(FLATARM_BUILD_CAPI)
   add_subdirectory(capi)     # flatarm::c: the C interface
 endif()
 if(FLATARM_BUILD_CLI)
+  add_subdirectory(urdf)     # flatarm_urdf: a chain from a URDF + joints TOML (urdfdom; not installed)
   add_subdirectory(cli)      # the `flatarm` executable (links sim and compare)
 endif()

@@ -19,6 +19,7 @@ add_subdirectory(core)
 add_subdirectory(edge)
 add_subdirectory(planning)
 add_subdirectory(derivation)
+add_subdirectory(chain)      # the N-joint chain; against KDL and the URDF examples when flatarm_urdf is built
 add_subdirectory(bench)      # batch evaluation; the flatarm_bench smoke test with FLATARM_BUILD_BENCH
 add_subdirectory(badinput)   # the library API; the CLI's half when the CLI is built
 # Install tree, consumer project, pkg-config + Makefile build, SUNDIALS-free configure.
@@ -37,6 +38,8 @@ if(FLATARM_BUILD_CLI)
   add_subdirectory(cli)
   add_subdirectory(cli_planning)
   add_subdirectory(cli_simulate)
+  add_subdirectory(cli_chain)
+  add_subdirectory(firmware_chain)  # the two-joint chain on the Cortex-M4F under QEMU
 endif()
 if(FLATARM_BUILD_SIM)
   add_subdirectory(compare)  # the library; `flatarm compare` too when the CLI is built

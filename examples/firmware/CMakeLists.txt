@@ -20,15 +20,16 @@ get_filename_component(FLATARM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 add_library(fw_flags INTERFACE)
 target_compile_options(fw_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic -Werror
                                           $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
-# Release at -O2 (after CMake's -O3, so it wins): on the M4F -O3 saves 6 of 289 instructions a
-# sample but unrolls planning into 1.8 KB more flash (measured by tools/firmware-check).
-target_compile_options(fw_flags INTERFACE $<$<CONFIG:Release>:-O2>)
 target_compile_definitions(fw_flags INTERFACE EIGEN_NO_MALLOC)
 target_include_directories(fw_flags INTERFACE ${FLATARM_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The C API and the computation, identical sources for target and host.
 add_library(fw_move STATIC ${FLATARM_ROOT}/src/capi/flatarm_c.cpp move.c)
 target_link_libraries(fw_move PUBLIC fw_flags m)
+# The single link's C API at -O2 in Release (after CMake's -O3, so it wins): on the M4F -O3
+# saves 6 of 289 instructions a sample but unrolls planning into 1.8 KB more flash (measured by
+# tools/firmware-check).
+target_compile_options(fw_move PRIVATE $<$<CONFIG:Release>:-O2>)
 # Print every one of the 1001 samples instead of a handful (to locate a mismatch).
 option(FIRMWARE_PRINT_ALL "Print every sample" OFF)
 if(FIRMWARE_PRINT_ALL)
@@ -58,3 +59,14 @@ add_executable(size_probe size_probe.c)
 target_link_libraries(size_probe PRIVATE fw_move)
 target_link_options(size_probe PRIVATE -T${_ld} -nostartfiles -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/size_probe.map)
 set_target_properties(size_probe PROPERTIES SUFFIX .elf LINK_DEPENDS ${_ld} LINKER_LANGUAGE C)
+
+# --- The two-joint elastic chain (chain2.c, chain2_move.cpp; tools/firmware-check-chain) ----
+# The chain's core uses Eigen (header-only, fixed size, EIGEN_NO_MALLOC).
+find_path(FLATARM_FW_EIGEN_DIR Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH)
+add_library(fw_chain2 STATIC chain2_move.cpp)
+target_include_directories(fw_chain2 SYSTEM PRIVATE ${FLATARM_FW_EIGEN_DIR})
+target_link_libraries(fw_chain2 PUBLIC fw_flags m)
+add_executable(chain2 chain2.c startup.c semihosting.c)
+target_link_libraries(chain2 PRIVATE fw_chain2)
+target_link_options(chain2 PRIVATE -T${_ld} -nostartfiles -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/chain2.map)
+set_target_properties(chain2 PROPERTIES SUFFIX .elf LINK_DEPENDS ${_ld} LINKER_LANGUAGE C)

@@ -36,7 +36,8 @@ struct Model {
   Scalar alpha_per_yddot{};  ///< JL/Ks
   Scalar volts_per_nm{};     ///< Rm/(eta_g eta_m Kg Km): resistive voltage per motor-side torque
   /// Bound of the inverse's terms per U^2 when every |y^(r)| <= U >= 1 (Generator's cheap range
-  /// check before a build): depends on the model only, so it is formed here, once.
+  /// check before a build): depends on the model only, so it is formed here, once. Not itself
+  /// checked: when it overflows, the cheap check fails and the exact one decides.
   Scalar range_gain{};
 
   /// Precomputes from validated parameters, unchecked (see make()).
@@ -74,7 +75,7 @@ struct Model {
     // One test for the usual case: v * 0 is 0 for finite v, NaN for infinite v; a flushed
     // constant is caught by the products below. The rare failure is named out of line.
     const Scalar probe = (md.mgh + md.inv_Ks + md.alpha_per_sin + md.alpha_per_yddot + md.k_emf +
-                          md.amps_per_nm + md.volts_per_nm + md.range_gain) *
+                          md.amps_per_nm + md.volts_per_nm) *
                          Scalar(0);
     const bool gravity = p.g != Scalar(0) && p.h != Scalar(0);
     if (!(probe == Scalar(0)) || (gravity && (md.mgh == Scalar(0) || md.alpha_per_sin == Scalar(0))) ||

@@ -316,6 +316,9 @@ class BoundaryPolynomial {
  public:
   using Scalar = ScalarT;
   using Flat = Jet<Scalar>;  ///< the trajectory concept (trajectory.hpp)
+  /// The host's vector paths of build() (float and double only; same bits as the plain ones).
+  static constexpr bool kFastPlan =
+      FLATARM_PLAN_SIMD && (std::is_same<Scalar, float>::value || std::is_same<Scalar, double>::value);
   static_assert(N >= 1, "at least position and velocity must be matched");
 
   static constexpr int kOrder = N;
@@ -351,7 +354,9 @@ class BoundaryPolynomial {
     Coefficients c, e;
     // The rest-to-rest fast path and the in-place build below are for speed on hosts; the
     // Cortex-M4F build keeps one path of each (same bits, a third less flash).
-    if (FLATARM_PLAN_SIMD && detail::is_rest_to_rest<Scalar, N>(from, to)) {
+    bool rest_to_rest = false;
+    if constexpr (kFastPlan) rest_to_rest = detail::is_rest_to_rest<Scalar, N>(from, to);
+    if (rest_to_rest) {
       detail::rest_to_rest_coefficients<Scalar, N>(lo, hi, c, e);
     } else {
       Boundary lo_rev{}, hi_rev{};
@@ -360,15 +365,17 @@ class BoundaryPolynomial {
         lo_rev[r] = (r % 2 == 0) ? hi[r] : -hi[r];
         hi_rev[r] = (r % 2 == 0) ? lo[r] : -lo[r];
       }
-#if FLATARM_PLAN_SIMD
-      detail::hermite_coefficients_both<Scalar, N>(lo, hi, lo_rev, hi_rev, c, e);
-#else
-      c = detail::hermite_coefficients<Scalar, N>(lo, hi);
-      e = detail::hermite_coefficients<Scalar, N>(lo_rev, hi_rev);
-#endif
+      if constexpr (kFastPlan) {
+        detail::hermite_coefficients_both<Scalar, N>(lo, hi, lo_rev, hi_rev, c, e);
+      } else {
+        c = detail::hermite_coefficients<Scalar, N>(lo, hi);
+        e = detail::hermite_coefficients<Scalar, N>(lo_rev, hi_rev);
+      }
     }
 
-    if (FLATARM_PLAN_SIMD && detail::products_stay_finite<Scalar, N>(c, e, inv_T)) {
+    bool in_place = false;
+    if constexpr (kFastPlan) in_place = detail::products_stay_finite<Scalar, N>(c, e, inv_T);
+    if (in_place) {
       // No table entry can overflow: build in place (a copy of the tables costs as much as
       // computing them).
       scale(c, e, inv_T, fwd_, bwd_);
@@ -445,9 +452,10 @@ class BoundaryPolynomial {
   /// vectorises (the plain double loop ran scalar and was two thirds of the build).
   FLATARM_NOINLINE static void scale(const Coefficients& c, const Coefficients& e, Scalar inv_T, Tables& fwd,
                                      Tables& bwd) noexcept {
-#if FLATARM_PLAN_SIMD
-    scale_rows<0>(c.data(), e.data(), Scalar(1), inv_T, fwd, bwd);
-#else
+    if constexpr (kFastPlan) {
+      scale_rows<0>(c.data(), e.data(), Scalar(1), inv_T, fwd, bwd);
+      return;
+    }
     Scalar inv_Tr = Scalar(1);
     for (int r = 0; r <= kJetOrder; ++r) {
       const Scalar sign = (r % 2 == 0) ? Scalar(1) : Scalar(-1);
@@ -459,7 +467,6 @@ class BoundaryPolynomial {
       }
       inv_Tr *= inv_T;
     }
-#endif
   }
 
   template <int r>

@@ -50,10 +50,12 @@ enum class Result : std::uint8_t {
   TooManySwitches,  ///< the friction mode switch limit was reached
   OutOfMemory,      ///< an allocation failed (the compiled parts only; the core never allocates)
   Stopped,          ///< the caller's sample sink asked to stop
+  // The elastic chain (chain/model.hpp).
+  InvalidDescription,  ///< a joint frame, link inertia or gravity is unusable (ChainStatus::what)
 };
 
 /// The last Result (for tables and tests that walk every value).
-inline constexpr Result kLastResult = Result::Stopped;
+inline constexpr Result kLastResult = Result::InvalidDescription;
 
 /// Outcome of a call: what, the parameter field it concerns (Field::none if none) and the
 /// segment of a sequence (-1 if none). Small and trivially copyable: returned by value.
@@ -127,6 +129,7 @@ constexpr const char* describe(Result r) noexcept {
     case Result::TooManySwitches: return "too many friction mode switches";
     case Result::OutOfMemory: return "out of memory";
     case Result::Stopped: return "stopped by the sample sink";
+    case Result::InvalidDescription: return "invalid chain description";
   }
   return "unknown result";
 }
