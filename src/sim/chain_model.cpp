@@ -7,6 +7,7 @@
 
 #include "chain_dynamics.hpp"
 #include "flatarm/sim/chain.hpp"
+#include "flatarm/sim/chain_feedforward.hpp"
 
 namespace flatarm::sim {
 
@@ -118,36 +119,31 @@ namespace {
 
 int sign(double v) { return (v > 0) - (v < 0); }
 
-/// Times in (t1, t2) where p' changes sign (grid, then bisection to adjacent doubles).
-void velocity_sign_changes(const BoundaryPolynomial<double>& p, std::vector<double>& out) {
+}  // namespace
+
+std::vector<double> sign_changes(const std::function<double(double)>& f, double t1, double t2) {
   constexpr int kGrid = 4096;
-  const double t1 = p.t1(), t2 = p.t2();
-  auto rate = [&p](double t) {
-    Jet<double> j{};
-    p.evaluate(t, j);
-    return j[1];
-  };
+  std::vector<double> out;
   double last_t = t1;
   int last_sign = 0;
   for (int k = 1; k < kGrid; ++k) {
     const double t = t1 + (t2 - t1) * k / kGrid;
-    const int s = sign(rate(t));
+    const int s = sign(f(t));
     if (s == 0) continue;
     if (last_sign != 0 && s != last_sign) {
-      double lo = last_t, hi = t;
+      double lo = last_t, hi = t;  // sign(lo) == last_sign, sign(hi) != last_sign
       for (int i = 0; i < 200; ++i) {
         const double mid = 0.5 * (lo + hi);
         if (mid <= lo || mid >= hi) break;
-        (sign(rate(mid)) == last_sign ? lo : hi) = mid;
+        (sign(f(mid)) == last_sign ? lo : hi) = mid;
       }
       out.push_back(hi);
     }
     last_sign = s;
     last_t = t;
   }
+  return out;
 }
-
-}  // namespace
 
 ChainInput rigid_feedforward_input(const ChainPlant& model, const std::vector<BoundaryPolynomial<double>>& q,
                                    InputKind kind) {
@@ -157,7 +153,14 @@ ChainInput rigid_feedforward_input(const ChainPlant& model, const std::vector<Bo
   for (const auto& p : q) {
     in.breakpoints.push_back(p.t1());
     in.breakpoints.push_back(p.t2());
-    velocity_sign_changes(p, in.breakpoints);
+    const std::vector<double> b = sign_changes(
+        [&p](double t) {
+          Jet<double> y{};
+          p.evaluate(t, y);
+          return y[1];
+        },
+        p.t1(), p.t2());
+    in.breakpoints.insert(in.breakpoints.end(), b.begin(), b.end());
   }
   // Shared state: std::function needs a copyable callable; the workspace is reused per call.
   struct State {

@@ -76,3 +76,21 @@ inline ChainPlant frictionless(ChainPlant p) {
 }
 
 }  // namespace flatarm::sim::test
+
+namespace flatarm::sim::test {
+
+/// The plant's chain as the core's description (for the chain generator).
+template <int N>
+chain::ChainDescription<double, N> description(const ChainPlant& p) {
+  chain::ChainDescription<double, N> d{};
+  for (int j = 0; j < N; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    d.joints[j] = p.joints[u];
+    d.links[j] = p.links[u];
+    d.drives[j] = p.drives[u];
+  }
+  d.gravity = p.gravity;
+  return d;
+}
+
+}  // namespace flatarm::sim::test
