@@ -13,6 +13,7 @@ target_link_libraries(flatarm_cli_lib
   PUBLIC flatarm::flatarm CLI11::CLI11 Threads::Threads
   PRIVATE tomlplusplus::tomlplusplus flatarm_warnings)
 target_link_libraries(flatarm_cli_lib PRIVATE flatarm_sim)  # flatarm simulate
+target_link_libraries(flatarm_cli_lib PRIVATE flatarm_urdf)  # flatarm simulate --robot
 target_compile_definitions(flatarm_cli_lib PUBLIC FLATARM_VERSION="${PROJECT_VERSION}")
 
 add_executable(flatarm_cli main.cpp)

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "chain_simulate.hpp"
 #include "command.hpp"
 #include "csv.hpp"
 #include "flatarm/sim/sim.hpp"
@@ -37,6 +38,7 @@ struct SimulateCommand {
   std::string tanh_velocity;
   bool zoh{false};
   std::string output;
+  ChainSimulateOptions chain;  ///< --robot, --joints, ...: the chain plant (chain_simulate.cpp)
 };
 
 bool parse_option(const std::string& text, const char* option, double& out, std::string& error) {
@@ -175,6 +177,11 @@ std::string number(double v) {
 }
 
 int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& err) {
+  if (cmd.chain.active())
+    return run_chain_simulate(cmd.chain,
+                              {cmd.plan, cmd.input, cmd.x0, cmd.t_end, cmd.plant.file, cmd.plant.sets,
+                               cmd.rtol, cmd.atol, cmd.method, cmd.tanh_velocity, cmd.zoh, cmd.output},
+                              out, err);
   Setup s;
   std::string error;
   if (!resolve(cmd, s, error)) {
@@ -275,6 +282,7 @@ void add_simulate_command(CLI::App& app, Commands& commands) {
       "sample the feed-forward at --rate and hold it (as firmware does; implied by --scalar float)");
   sub->add_option("--output,-o", cmd->output, "write to FILE (atomically) instead of stdout")
       ->type_name("FILE");
+  add_chain_simulate_options(*sub, cmd->chain);
   commands.add(sub, [cmd](std::ostream& out, std::ostream& err) { return run_simulate(*cmd, out, err); });
 }
 

@@ -2,6 +2,7 @@
 /// @file chain_feedforward.hpp
 /// The chain generator's feed-forward as the chain plant's input, and the plan's reference.
 
+#include <Eigen/Geometry>  // cross(), used by chain/model.hpp (which does not include it itself)
 #include <functional>
 #include <vector>
 
