@@ -1,0 +1,10 @@
+# `flatarm simulate --robot`: the chain plant from the example robots, in-process.
+if(NOT TARGET flatarm_cli_lib)
+  return()
+endif()
+
+add_executable(test_cli_chain_simulate test_chain_simulate.cpp)
+target_include_directories(test_cli_chain_simulate PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_compile_definitions(test_cli_chain_simulate PRIVATE FLATARM_ROBOTS="${PROJECT_SOURCE_DIR}/examples/robots")
+target_link_libraries(test_cli_chain_simulate PRIVATE flatarm_cli_lib flatarm_test_support)
+gtest_discover_tests(test_cli_chain_simulate PROPERTIES LABELS "cli;sim")
