@@ -32,6 +32,9 @@ struct Motor {
   }
 };
 
+/// |net| within this of fc is "on the edge" of the band (decided by a look-ahead).
+double edge_tolerance(double fc) { return 1e-9 * std::max(1.0, fc); }
+
 bool is_slip(FrictionMode m) { return m == FrictionMode::SlipPositive || m == FrictionMode::SlipNegative; }
 double slip_sign(FrictionMode m) { return m == FrictionMode::SlipPositive ? 1.0 : -1.0; }
 
@@ -168,9 +171,12 @@ int roots(realtype t, N_Vector yv, realtype* g, void* data) {
     if (c.mode[u] == FrictionMode::Stuck) {
       if (!have_input && !c.inputs_at(t)) return -1;
       have_input = true;
-      const double net = c.net(j, y);
-      g[r] = net - c.motors[u].fc;      // leaves the band upward
-      g[r + 1] = net + c.motors[u].fc;  // leaves the band downward
+      // The band's edge moved out by decide()'s tolerance: a motor held at the edge (the net
+      // torque equal to fc up to round-off, e.g. a feed-forward whose Coulomb term switches on
+      // at t1) then starts strictly inside and its break-away is a sign change CVODE sees.
+      const double net = c.net(j, y), edge = c.motors[u].fc + edge_tolerance(c.motors[u].fc);
+      g[r] = net - edge;      // leaves the band upward
+      g[r + 1] = net + edge;  // leaves the band downward
       ++r;
     } else {
       g[r] = y[kPerJoint * j + 1];  // the slipping motor comes to rest
@@ -257,7 +263,7 @@ bool Runner::decide(int j, double t, FrictionMode& out) {
   if (!ctx_.inputs_at(t)) return false;
   const double net = ctx_.net(j, y_.data());
   const double margin = std::fabs(net) - m.fc;
-  const double tol = 1e-9 * std::max(1.0, m.fc);
+  const double tol = edge_tolerance(m.fc);
   auto toward = [](double v) { return v > 0 ? FrictionMode::SlipPositive : FrictionMode::SlipNegative; };
   out = margin > tol ? toward(net) : FrictionMode::Stuck;
   if (std::fabs(margin) > tol) return true;
