@@ -108,6 +108,29 @@ TEST_P(ChainStickSlip, OneMotorBreaksAwayAndSticksWhileTheOtherSlips) {
   EXPECT_EQ(r.stats.slips[static_cast<std::size_t>(s)], 1);
 }
 
+TEST(ChainStickSlipEdge, NetTorqueStartingOnTheEdgeAndGrowingBreaksAway) {
+  // tau = fc + c t^3 from rest: the net torque starts exactly at fc and leaves the band at once
+  // (no sign change at t0 for a root finder on net - fc: the band edge is moved out by the
+  // decision tolerance, 1e-9 fc, crossed here after (1e-9 fc / c)^(1/3) = 1.2 ms).
+  ChainPlant plant = test::two_link();
+  const double fc = plant.drives[0].fc, c = 1.0;
+  ChainInput in;
+  in.kinds = {InputKind::Torque, InputKind::Torque};
+  in.value = [fc, c](double t, double* u) {
+    u[0] = fc + c * t * t * t;
+    u[1] = 0;
+  };
+  Options o;
+  o.output_times = {0.0, 0.002, 0.05};
+  plant.gravity.setZero();  // at rest with alpha = 0 an equilibrium: only the input moves the net torque
+  const ChainSimulation r = simulate_chain(plant, in, {{-M_PI / 2, 0, 0, 0}, {0, 0, 0, 0}}, 0, 0.05, o);
+  ASSERT_TRUE(r.ok()) << r.error->message;
+  EXPECT_EQ(r.samples[0].mode[0], FrictionMode::Stuck);
+  EXPECT_EQ(r.samples[1].mode[0], FrictionMode::SlipPositive);
+  EXPECT_GT(r.samples[2].x[0].theta_dot, 0.0);
+  EXPECT_EQ(r.stats.slips[0], 1);
+}
+
 INSTANTIATE_TEST_SUITE_P(EachMotor, ChainStickSlip,
                          ::testing::Values(Case{0, 1.5, 3.0, 12.0, 0.6, 2.0},
                                            Case{1, 12.0, 1.5, 6.0, 0.6, 0.3}));
