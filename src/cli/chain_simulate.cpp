@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -63,7 +65,8 @@ bool parse_list(const char* option, const std::string& text, std::size_t n, cons
     const std::string item(rest.substr(0, comma));
     double x = 0;
     if (!parse_finite(item, x)) {
-      error = std::string(option) + ": '" + item + "' in '" + text + "' is not a finite number";
+      error = std::string(option) + ": '";
+      error.append(item).append("' in '").append(text).append("' is not a finite number");
       return false;
     }
     v.push_back(x);
@@ -288,12 +291,13 @@ std::string plan_error(const chain::ChainStatus& st, const urdf::Robot& robot) {
 template <int N>
 int run_n(const ChainSetup& s, const std::string& output, std::ostream& out, std::ostream& err) {
   const char* prefix = "flatarm simulate: ";
-  std::array<double, N> from{}, to{};
-  for (int j = 0; j < N; ++j)
-    from[j] = s.from[static_cast<std::size_t>(j)], to[j] = s.to[static_cast<std::size_t>(j)];
+  std::array<double, N> q1{};
+  std::array<double, N> q2{};
+  std::copy_n(s.from.begin(), N, q1.begin());
+  std::copy_n(s.to.begin(), N, q2.begin());
   const chain::ChainDescription<double, N> desc = urdf::description<N>(s.planner);
   chain::ChainGenerator<double, N> g;
-  if (const chain::ChainStatus st = g.plan_rest_to_rest(desc, from, to, s.t1, s.t2); !st.ok()) {
+  if (const chain::ChainStatus st = g.plan_rest_to_rest(desc, q1, q2, s.t1, s.t2); !st.ok()) {
     err << prefix << plan_error(st, s.planner) << "\n";
     return kExitUsage;
   }
@@ -301,15 +305,16 @@ int run_n(const ChainSetup& s, const std::string& output, std::ostream& out, std
   if (s.drive == Drive::Zero) {
     input = sim::constant_chain_input(sim::InputKind::Voltage, std::vector<double>(N, 0.0));
   } else if (s.drive == Drive::Rigid) {
-    std::vector<BoundaryPolynomial<double>> q;
-    for (int j = 0; j < N; ++j) q.push_back(g.polynomial().joint(j));
+    std::vector<BoundaryPolynomial<double>> q(N);
+    for (int j = 0; j < N; ++j) q[static_cast<std::size_t>(j)] = g.polynomial().joint(j);
     input = sim::rigid_feedforward_input(sim::chain_plant(desc), q);
   } else {
     input = sim::chain_feedforward_input(g);
     if (s.single) {
       chain::ChainGenerator<float, N> gf;
-      std::array<float, N> ff{}, tf{};
-      for (int j = 0; j < N; ++j) ff[j] = float(from[j]), tf[j] = float(to[j]);
+      std::array<float, N> ff{};
+      std::array<float, N> tf{};
+      for (int j = 0; j < N; ++j) ff[j] = float(q1[j]), tf[j] = float(q2[j]);
       if (const chain::ChainStatus st =
               gf.plan_rest_to_rest(chain::cast<float>(desc), ff, tf, float(s.t1), float(s.t2));
           !st.ok()) {
@@ -429,8 +434,20 @@ int run_chain_simulate(const ChainSimulateOptions& chain, const SimulateText& s,
     err << "flatarm simulate: " << error << "\n";
     return kExitUsage;
   }
-  return urdf::with_joint_count(setup.planner.size(),
-                                [&](auto n) { return run_n<decltype(n)::value>(setup, s.output, out, err); });
+  // The run-time joint count to the core's compile-time N (the URDF reader allows 1..7).
+  switch (setup.planner.size()) {
+    case 1: return run_n<1>(setup, s.output, out, err);
+    case 2: return run_n<2>(setup, s.output, out, err);
+    case 3: return run_n<3>(setup, s.output, out, err);
+    case 4: return run_n<4>(setup, s.output, out, err);
+    case 5: return run_n<5>(setup, s.output, out, err);
+    case 6: return run_n<6>(setup, s.output, out, err);
+    case 7: return run_n<7>(setup, s.output, out, err);
+    default:
+      err << "flatarm simulate: --robot: " << setup.planner.size() << " joints; at most " << urdf::kMaxJoints
+          << " are supported\n";
+      return kExitUsage;
+  }
 }
 
 }  // namespace flatarm::cli

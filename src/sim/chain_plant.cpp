@@ -21,6 +21,11 @@ namespace {
 
 constexpr int kPerJoint = 4;
 
+/// Index of state k (theta, theta', alpha, alpha') of joint j in the state vector.
+constexpr std::size_t slot(int j, int k) noexcept {
+  return static_cast<std::size_t>(j) * kPerJoint + static_cast<std::size_t>(k);
+}
+
 /// One motor's constants, as the single-link plant has them.
 struct Motor {
   double Jh, Ks, b, fc;
@@ -229,7 +234,7 @@ class Runner {
     if (next == FrictionMode::Stuck) ++out_.stats.sticks[u];
     if (is_slip(next)) ++out_.stats.slips[u];  // from rest, or a reversal through zero
     ctx_.mode[u] = next;
-    if (next == FrictionMode::Stuck) y_[static_cast<std::size_t>(kPerJoint * j + 1)] = 0;
+    if (next == FrictionMode::Stuck) y_[slot(j, 1)] = 0;
     return true;
   }
   bool count_switch(double t) {
@@ -347,13 +352,13 @@ void Runner::run(const std::vector<PlantState>& x0, double t0, double t_end) {
   times_ = opt_.output_times.empty() ? std::vector<double>{t0, t_end} : opt_.output_times;
   out_.stats.sticks.assign(static_cast<std::size_t>(n_), 0);
   out_.stats.slips.assign(static_cast<std::size_t>(n_), 0);
-  y_.resize(static_cast<std::size_t>(kPerJoint * n_));
+  y_.resize(slot(n_, 0));
   for (int j = 0; j < n_; ++j) {
     const PlantState& s = x0[static_cast<std::size_t>(j)];
-    y_[static_cast<std::size_t>(kPerJoint * j)] = s.theta;
-    y_[static_cast<std::size_t>(kPerJoint * j + 1)] = s.theta_dot;
-    y_[static_cast<std::size_t>(kPerJoint * j + 2)] = s.alpha;
-    y_[static_cast<std::size_t>(kPerJoint * j + 3)] = s.alpha_dot;
+    y_[slot(j, 0)] = s.theta;
+    y_[slot(j, 1)] = s.theta_dot;
+    y_[slot(j, 2)] = s.alpha;
+    y_[slot(j, 3)] = s.alpha_dot;
   }
 
   std::vector<double> ends;
@@ -370,7 +375,7 @@ void Runner::run(const std::vector<PlantState>& x0, double t0, double t_end) {
     for (int j = 0; j < n_; ++j) {
       const auto u = static_cast<std::size_t>(j);
       const FrictionMode m = ctx_.mode[u];
-      double& theta_dot = y_[static_cast<std::size_t>(kPerJoint * j + 1)];
+      double& theta_dot = y_[slot(j, 1)];
       if (!at_start && !(m == FrictionMode::Stuck || (is_slip(m) && theta_dot * slip_sign(m) <= 0))) continue;
       if (!at_start) theta_dot = 0;
       FrictionMode next{};
@@ -438,16 +443,14 @@ void Runner::run(const std::vector<PlantState>& x0, double t0, double t_end) {
         if (found_[r] != 0) redo.push_back(ctx_.root_joint[r]);
       for (int j = 0; j < n_; ++j) {
         const FrictionMode m = ctx_.mode[static_cast<std::size_t>(j)];
-        if (is_slip(m) && y_[static_cast<std::size_t>(kPerJoint * j + 1)] * slip_sign(m) < 0)
-          redo.push_back(j);
+        if (is_slip(m) && y_[slot(j, 1)] * slip_sign(m) < 0) redo.push_back(j);
       }
       std::sort(redo.begin(), redo.end());
       redo.erase(std::unique(redo.begin(), redo.end()), redo.end());
       emit_until(t, true);
       if (redo.empty()) continue;
       for (int j : redo) {
-        if (is_slip(ctx_.mode[static_cast<std::size_t>(j)]))
-          y_[static_cast<std::size_t>(kPerJoint * j + 1)] = 0;
+        if (is_slip(ctx_.mode[static_cast<std::size_t>(j)])) y_[slot(j, 1)] = 0;
         FrictionMode next{};
         if (!decide(j, t, next)) {
           cvode_failed("");

@@ -22,7 +22,7 @@ struct Tracked {
 
 template <int N>
 Tracked<N> track(const ChainPlant& plant, const std::array<double, N>& from, const std::array<double, N>& to,
-             double t_end, InputKind kind) {
+                 double t_end, InputKind kind) {
   Tracked<N> out;
   chain::ChainGenerator<double, N> g;
   const chain::ChainStatus st = g.plan_rest_to_rest(test::description<N>(plant), from, to, 0.0, 1.0);
@@ -65,7 +65,7 @@ TEST(ChainTracking, TwoLinkHeldElbowMotorReverses) {
 
 TEST(ChainTracking, SixJointWithinTenNanoradians) {
   const Tracked<6> r = track<6>(test::six_joint(), {0.0, -0.3, 0.5, 0.0, 0.2, 0.0},
-                            {0.7, 0.2, 0.1, 0.0, -0.4, 0.5}, 1.5, InputKind::Voltage);
+                                {0.7, 0.2, 0.1, 0.0, -0.4, 0.5}, 1.5, InputKind::Voltage);
   EXPECT_GE(r.reversals, 1);  // joint 3 is held, its motor reverses
   EXPECT_LE(r.worst, 1e-8);
 }

@@ -105,7 +105,7 @@ struct ChainStats {
 struct ChainSimulation {
   std::vector<ChainSample> samples;  ///< at the output times, up to a failure
   ChainStats stats;
-  std::optional<SimError> error;
+  std::optional<SimError> error{};
   bool ok() const noexcept { return !error.has_value(); }
 };
 
