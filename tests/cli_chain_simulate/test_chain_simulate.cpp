@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,41 @@ TEST(CliChainSimulate, MismatchedPlantDeviates) {
   EXPECT_GT(max_error(b, 1), 1e-4);
   // The same feed-forward voltage drives both until the plant's response differs.
   EXPECT_EQ(col(a.rows[0], 0, Voltage), col(b.rows[0], 0, Voltage));
+}
+
+TEST(CliChainSimulate, PlantJointsFileReplacesTheDrives) {
+  // The planner's TOML with the shoulder spring doubled, as the plant's joints.
+  const auto path = std::filesystem::temp_directory_path() / "flatarm_chain_plant_joints.toml";
+  {
+    std::ifstream in(kRobots + "/two_link.toml");
+    std::ofstream out(path);
+    std::string line;
+    bool shoulder = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("[joints.", 0) == 0) shoulder = line == "[joints.shoulder]";
+      if (shoulder && line.rfind("Ks = ", 0) == 0) line = "Ks = 200.0";
+      out << line << "\n";
+    }
+  }
+  const auto same = run_cli(two_link({"--plant-set", "shoulder.Ks=200"}));
+  const auto file = run_cli(two_link({"--plant-joints", path.string()}));
+  std::filesystem::remove(path);
+  ASSERT_EQ(file.status, 0) << file.err;
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_EQ(file.out, same.out);
+  EXPECT_GT(max_error(test::parse_csv<double>(file.out), 0), 1e-4);
+}
+
+TEST(CliChainSimulate, FloatFeedForwardSampledAndHeld) {
+  const auto r = run_cli(two_link({"--scalar", "float"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto csv = test::parse_csv<double>(r.out);
+  // The held float voltage: each row's voltage is the float generator's at that sample time.
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_LE(max_error(csv, j), 5e-3);
+    for (const auto& row : csv.rows)
+      EXPECT_EQ(col(row, j, Voltage), static_cast<double>(static_cast<float>(col(row, j, Voltage))));
+  }
 }
 
 TEST(CliChainSimulate, RigidFeedForwardLeavesResidualVibration) {
