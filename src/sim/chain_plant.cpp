@@ -273,15 +273,32 @@ bool Runner::decide(int j, double t, FrictionMode& out) {
   out = margin > tol ? toward(net) : FrictionMode::Stuck;
   if (std::fabs(margin) > tol) return true;
 
-  // On the edge of the band: as the single link, a short stuck extrapolation of alpha (theta
-  // held, so alpha'' = q'' of the links, whatever the other motors do) decides.
-  const double h = std::min(1e-7, 0.25 * (ctx_.b - t));
-  if (!(h > 0)) return true;
+  // On the edge of the band. As for the single link, the motor breaks away iff the net torque,
+  // the motor held, leaves the band at once: the sign of its change D(s) at the smallest s still
+  // resolved above rounding, s = H, H/4, H/16, ... down to a few hundred ulps of t, decides
+  // (a fixed short look-ahead misses a change that starts like s^3 or flatter). The input's
+  // change is taken from the input itself (any order); the link's from alpha' s + alpha'' s^2/2
+  // (theta held: alpha'' = q'' of the links, whatever the other motors do). A deflection that
+  // leaves the band only at third order or higher is caught by the root functions, whose band
+  // edge is moved out by tol.
+  const auto u = static_cast<std::size_t>(j);
+  const double tau0 = m.torque(ctx_.u[u], 0.0);
   if (!ctx_.link_accelerations(y_.data(), t)) return false;
-  const double alpha_ahead = x[2] + h * x[3] + 0.5 * h * h * ctx_.qdd[static_cast<std::size_t>(j)];
-  if (!ctx_.inputs_at(t + h)) return false;
-  const double net_ahead = m.torque(ctx_.u[static_cast<std::size_t>(j)], 0.0) + m.Ks * alpha_ahead;
-  if (std::fabs(net_ahead) > m.fc) out = toward(net_ahead);
+  const double alpha_ddot = ctx_.qdd[u];
+  const double M_jj = ctx_.dyn.mass_matrix()(j, j);
+  const double omega = std::sqrt(m.Ks / M_jj + m.Ks / m.Jh);  // the joint's fastest time scale
+  const double s_min = 1024 * 8 * DBL_EPSILON * std::max(1.0, std::fabs(t));
+  const double H = std::min(0.5 * (ctx_.b - t), 0.25 / omega);
+  if (!(H > s_min)) return true;  // no room: stuck, the next piece decides afresh
+  const double floor = 1e-13 * (std::fabs(tau0) + std::fabs(m.Ks * x[2]) + m.fc);
+  double decisive = 0;
+  for (double s = H; s >= s_min; s *= 0.25) {
+    if (!ctx_.inputs_at(t + s)) return false;
+    const double D = m.torque(ctx_.u[u], 0.0) - tau0 + m.Ks * (x[3] * s + 0.5 * alpha_ddot * s * s);
+    if (std::fabs(D) > floor) decisive = D;
+  }
+  // Unresolved at every scale or pointing inward: static friction holds.
+  if (decisive != 0 && decisive * net > 0) out = toward(net);
   return true;
 }
 

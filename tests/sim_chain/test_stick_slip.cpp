@@ -108,27 +108,36 @@ TEST_P(ChainStickSlip, OneMotorBreaksAwayAndSticksWhileTheOtherSlips) {
   EXPECT_EQ(r.stats.slips[static_cast<std::size_t>(s)], 1);
 }
 
-TEST(ChainStickSlipEdge, NetTorqueStartingOnTheEdgeAndGrowingBreaksAway) {
-  // tau = fc + c t^3 from rest: the net torque starts exactly at fc and leaves the band at once
-  // (no sign change at t0 for a root finder on net - fc: the band edge is moved out by the
-  // decision tolerance, 1e-9 fc, crossed here after (1e-9 fc / c)^(1/3) = 1.2 ms).
-  ChainPlant plant = test::two_link();
-  const double fc = plant.drives[0].fc, c = 1.0;
-  ChainInput in;
-  in.kinds = {InputKind::Torque, InputKind::Torque};
-  in.value = [fc, c](double t, double* u) {
-    u[0] = fc + c * t * t * t;
-    u[1] = 0;
-  };
-  Options o;
-  o.output_times = {0.0, 0.002, 0.05};
-  plant.gravity.setZero();  // at rest with alpha = 0 an equilibrium: only the input moves the net torque
-  const ChainSimulation r = simulate_chain(plant, in, {{-M_PI / 2, 0, 0, 0}, {0, 0, 0, 0}}, 0, 0.05, o);
-  ASSERT_TRUE(r.ok()) << r.error->message;
-  EXPECT_EQ(r.samples[0].mode[0], FrictionMode::Stuck);
-  EXPECT_EQ(r.samples[1].mode[0], FrictionMode::SlipPositive);
-  EXPECT_GT(r.samples[2].x[0].theta_dot, 0.0);
-  EXPECT_EQ(r.stats.slips[0], 1);
+TEST(ChainStickSlipEdge, NetTorqueStartingOnTheEdgeAndGrowingBreaksAwayAtOnce) {
+  // tau = fc + c t^p from rest: the net torque starts exactly at fc and leaves the band at once,
+  // however flat (a fixed 100 ns look-ahead would see c 1e-21 for p = 3, below one ulp of fc).
+  // Released the other way (tau = fc - c t^p) the motor stays held.
+  for (int p : {1, 3, 5}) {
+    for (double sign : {1.0, -1.0}) {
+      ChainPlant plant = test::two_link();
+      plant.gravity.setZero();  // at rest with alpha = 0 an equilibrium: only the input moves the net torque
+      const double fc = plant.drives[0].fc;
+      ChainInput in;
+      in.kinds = {InputKind::Torque, InputKind::Torque};
+      in.value = [fc, p, sign](double t, double* u) {
+        u[0] = fc + sign * std::pow(t, p);
+        u[1] = 0;
+      };
+      Options o;
+      o.output_times = {0.0, 0.002, 0.05};
+      const ChainSimulation r = simulate_chain(plant, in, {{0, 0, 0, 0}, {0, 0, 0, 0}}, 0, 0.05, o);
+      ASSERT_TRUE(r.ok()) << r.error->message;
+      if (sign > 0) {
+        EXPECT_EQ(r.samples[0].mode[0], FrictionMode::SlipPositive) << "p = " << p;
+        EXPECT_GT(r.samples[1].x[0].theta_dot, 0.0) << "p = " << p;
+        EXPECT_EQ(r.stats.slips[0], 1) << "p = " << p;
+        EXPECT_EQ(r.stats.sticks[0], 0) << "p = " << p;
+      } else {
+        for (const ChainSample& q : r.samples) EXPECT_EQ(q.mode[0], FrictionMode::Stuck) << "p = " << p;
+        EXPECT_EQ(r.stats.slips[0], 0) << "p = " << p;
+      }
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EachMotor, ChainStickSlip,
