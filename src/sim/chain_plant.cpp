@@ -37,7 +37,7 @@ struct Motor {
   }
 };
 
-/// |net| within this of fc is "on the edge" of the band (decided by a look-ahead).
+/// |net| within this of fc is "on the edge" of the band (decided by the sign of its change).
 double edge_tolerance(double fc) { return 1e-9 * std::max(1.0, fc); }
 
 bool is_slip(FrictionMode m) { return m == FrictionMode::SlipPositive || m == FrictionMode::SlipNegative; }
