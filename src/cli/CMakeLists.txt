@@ -21,7 +21,8 @@ add_library(flatarm_cli_lib STATIC
   simulate_command.cpp
   compare_command.cpp
   identify_command.cpp
-  chain_plan.cpp)
+  chain_plan.cpp
+  chain_simulate.cpp)
 target_include_directories(flatarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flatarm_cli_lib
   PUBLIC flatarm::flatarm CLI11::CLI11 Threads::Threads

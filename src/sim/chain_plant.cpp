@@ -550,7 +550,7 @@ ChainSimulation simulate_chain(const ChainPlant& plant, const ChainInput& input,
     }
     out.stats.steps = runner.steps();
     out.stats.rhs_evals = runner.rhs_evals();
-  } catch (const std::bad_alloc&) { out.error = SimError{ErrorCode::SolverFailure, "out of memory"}; }
+  } catch (const std::bad_alloc&) { out.error = SimError{ErrorCode::OutOfMemory, "out of memory"}; }
   out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

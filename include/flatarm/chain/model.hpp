@@ -21,6 +21,7 @@
 /// a rotation by q_j costs four products instead of Rodrigues' formula.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 #include <array>
 #include <cmath>
 #include <cstdint>
