@@ -2,6 +2,7 @@
 // feed-forward (or 0 V) and writes the plant's trajectory as CSV, a summary on stderr.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -11,7 +12,9 @@
 
 #include "command.hpp"
 #include "csv.hpp"
+#include "flatarm/sim/sampled.hpp"
 #include "flatarm/sim/sim.hpp"
+#include "flatarm/tracker.hpp"
 #include "number.hpp"
 #include "output_file.hpp"
 #include "params_io.hpp"
@@ -37,6 +40,15 @@ struct SimulateCommand {
   std::string tanh_velocity;
   bool zoh{false};
   std::string output;
+  // --control tracking: the sampled closed loop (tracker.hpp, sim/sampled.hpp).
+  std::string control{"feedforward"};
+  std::string control_rate;
+  std::string encoder_counts;
+  std::string noise;
+  std::string seed;
+  std::string poles;
+  std::string disturbance_noise;
+  std::string voltage_limit;
 };
 
 bool parse_option(const std::string& text, const char* option, double& out, std::string& error) {
@@ -98,7 +110,127 @@ struct Setup {
   bool zoh{false};
   SampleGrid grid{};
   sim::Options options{};
+  bool tracking{false};
+  sim::SampledOptions sampled{};
+  TrackerDesign<double> design{};
 };
+
+/// The --control tracking options into s; with --control feedforward none of them may be given.
+bool resolve_tracking(const SimulateCommand& cmd, Setup& s, std::string& error) {
+  if (cmd.control != "feedforward" && cmd.control != "tracking") {
+    error = "--control: '" + cmd.control + "' is not one of feedforward, tracking";
+    return false;
+  }
+  s.tracking = cmd.control == "tracking";
+  const std::pair<const char*, const std::string*> only[] = {{"--control-rate", &cmd.control_rate},
+                                                             {"--encoder-counts", &cmd.encoder_counts},
+                                                             {"--noise", &cmd.noise},
+                                                             {"--seed", &cmd.seed},
+                                                             {"--poles", &cmd.poles},
+                                                             {"--disturbance-noise", &cmd.disturbance_noise},
+                                                             {"--voltage-limit", &cmd.voltage_limit}};
+  if (!s.tracking) {
+    for (const auto& [name, value] : only)
+      if (!value->empty()) {
+        error = std::string(name) + ": only with --control tracking";
+        return false;
+      }
+    return true;
+  }
+  if (!s.feedforward) {
+    error = "--control tracking: needs --input feedforward";
+    return false;
+  }
+  if (s.plan.sequence.active) {
+    error = "--control tracking: not available with --via/--waypoints (one move only)";
+    return false;
+  }
+  if (cmd.zoh) {
+    error = "--zoh: only with --control feedforward (tracking always holds at --control-rate)";
+    return false;
+  }
+  double rate = 1000;
+  if (!cmd.control_rate.empty()) {
+    if (!parse_option(cmd.control_rate, "--control-rate", rate, error)) return false;
+    if (!(rate > 0) || rate > 1e6) {
+      error = "--control-rate: must be > 0 and <= 1e6 Hz";
+      return false;
+    }
+  }
+  s.sampled.rate = rate;
+  s.design.rate = rate;
+  if (!cmd.encoder_counts.empty()) {
+    double counts = 0;
+    if (!parse_option(cmd.encoder_counts, "--encoder-counts", counts, error)) return false;
+    if (counts < 0 || counts != std::floor(counts) || counts > 1e9) {
+      error = "--encoder-counts: '" + cmd.encoder_counts + "' is not a whole number in [0, 1e9]";
+      return false;
+    }
+    s.sampled.counts = static_cast<std::uint32_t>(counts);
+  }
+  // The filter assumes the encoders it is given; exact angles: its default 4096-count model.
+  if (s.sampled.counts > 0) s.design.counts_per_rev = static_cast<double>(s.sampled.counts);
+  if (!cmd.noise.empty()) {
+    if (!parse_option(cmd.noise, "--noise", s.sampled.noise, error)) return false;
+    if (s.sampled.noise < 0) {
+      error = "--noise: must be >= 0";
+      return false;
+    }
+  }
+  if (!cmd.seed.empty()) {
+    double seed = 0;
+    if (!parse_option(cmd.seed, "--seed", seed, error)) return false;
+    if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0) {
+      error = "--seed: '" + cmd.seed + "' is not a whole number >= 0";
+      return false;
+    }
+    s.sampled.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (!cmd.poles.empty()) {
+    std::vector<double> v;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = cmd.poles.find(',', start);
+      const std::string part =
+          cmd.poles.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      double p = 0;
+      if (!parse_finite(part, p) || !(p > 0)) {
+        error = "--poles: '" + part + "' is not a finite number > 0 (rad/s)";
+        return false;
+      }
+      v.push_back(p);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (v.size() != 1 && v.size() != 5) {
+      error = "--poles: expected 1 or 5 values, got " + std::to_string(v.size());
+      return false;
+    }
+    for (std::size_t i = 0; i < 5; ++i) s.design.poles[i] = v.size() == 1 ? v[0] : v[i];
+  }
+  if (!cmd.disturbance_noise.empty()) {
+    if (!parse_option(cmd.disturbance_noise, "--disturbance-noise", s.design.disturbance_noise, error))
+      return false;
+    if (!(s.design.disturbance_noise > 0)) {
+      error = "--disturbance-noise: must be > 0";
+      return false;
+    }
+  }
+  if (!cmd.voltage_limit.empty()) {
+    if (!parse_option(cmd.voltage_limit, "--voltage-limit", s.design.vmax, error)) return false;
+    if (!(s.design.vmax > 0)) {
+      error = "--voltage-limit: must be > 0";
+      return false;
+    }
+  }
+  TrackerGains<double> g;
+  const TrackerResult r = design_tracker(Model<double>::from(s.plan.params), s.design, s.plan.to[0], g);
+  if (r != TrackerResult::Ok) {
+    error = std::string("--control tracking: ") + describe(r);
+    return false;
+  }
+  return true;
+}
 
 bool resolve(const SimulateCommand& cmd, Setup& s, std::string& error) {
   if (!resolve_plan(cmd.plan, s.plan, error)) return false;
@@ -143,6 +275,7 @@ bool resolve(const SimulateCommand& cmd, Setup& s, std::string& error) {
       return false;
     }
   }
+  if (!resolve_tracking(cmd, s, error)) return false;
   if (!make_grid(t1, s.t_end, s.plan.rate, s.grid, error)) return false;
   s.options.output_times.reserve(s.grid.count);
   for (std::uint64_t k = 0; k < s.grid.count; ++k)
@@ -167,6 +300,39 @@ sim::Input make_input(const Setup& s) {
   return in;
 }
 
+/// The sampled closed loop: per period, the hold sample of the plan and the tracker's voltage
+/// (in the plan's arithmetic), on the plant with quantized, noisy encoders.
+template <class Scalar>
+sim::Simulation simulate_tracking(const Setup& s) {
+  const Generator<Scalar>& gen = s.plan.generator<Scalar>();
+  TrackerDesign<Scalar> d;
+  d.rate = Scalar(s.design.rate);
+  for (std::size_t i = 0; i < 5; ++i) d.poles[i] = Scalar(s.design.poles[i]);
+  d.counts_per_rev = Scalar(s.design.counts_per_rev);
+  d.disturbance_noise = Scalar(s.design.disturbance_noise);
+  d.motor_noise = Scalar(s.design.motor_noise);
+  d.link_noise = Scalar(s.design.link_noise);
+  d.vmax = Scalar(s.design.vmax);
+  d.rest_band = Scalar(s.design.rest_band);
+  auto tracker = std::make_shared<Tracker<Scalar>>();
+  if (tracker->configure(gen.model(), d, Scalar(s.plan.to[0])) != TrackerResult::Ok) {
+    sim::Simulation r;
+    r.error = sim::SimError{sim::ErrorCode::InvalidInput, "the tracker design failed in this arithmetic"};
+    return r;
+  }
+  const double t1 = s.plan.t1, T = 1.0 / s.sampled.rate;
+  auto controller = [&gen, tracker, t1, T](std::uint64_t k, double, const sim::Encoders& m) {
+    // t_k from k, not by accumulation: the same times the plant's pieces use.
+    const double t_k = t1 + static_cast<double>(k) * T;
+    TrackerOutput<Scalar> out;
+    track(gen, *tracker, Scalar(t_k), Scalar(m.theta), Scalar(m.alpha), out);
+    return static_cast<double>(out.voltage);
+  };
+  sim::SampledOptions o = s.sampled;
+  o.solver = s.options;
+  return sim::simulate_sampled(s.plant, controller, s.x0, t1, s.t_end, o);
+}
+
 std::string number(double v) {
   std::ostringstream os;
   os.precision(6);
@@ -186,8 +352,10 @@ int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& er
     err << "flatarm simulate: " << error << "\n";
     return kExitUsage;
   }
-  const sim::Input input = make_input(s);
-  const sim::Simulation r = sim::simulate(s.plant, input, s.x0, s.plan.t1, s.t_end, s.options);
+  const sim::Simulation r = !s.tracking
+                                ? sim::simulate(s.plant, make_input(s), s.x0, s.plan.t1, s.t_end, s.options)
+                            : s.plan.scalar == ScalarType::Float ? simulate_tracking<float>(s)
+                                                                 : simulate_tracking<double>(s);
   if (!r.ok()) {
     err << "flatarm simulate: " << sim::describe(r.error->code) << ": " << r.error->message << "\n";
     return r.error->code == sim::ErrorCode::InvalidParameter || r.error->code == sim::ErrorCode::InvalidInput
@@ -237,6 +405,23 @@ int run_simulate(const SimulateCommand& cmd, std::ostream& out, std::ostream& er
       << ", theta_dot = " << number(last.x.theta_dot) << ", alpha = " << number(last.x.alpha)
       << ", alpha_dot = " << number(last.x.alpha_dot) << ", y = " << number(last.x.theta + last.x.alpha)
       << ", motor " << sim::describe(last.mode) << "\n";
+  if (s.feedforward) {
+    // The hold: the last 0.5 s of the run, or all of it after t2 when the hold is shorter.
+    const double from = std::max(s.plan.t2, s.t_end - 0.5);
+    double lo = HUGE_VAL, hi = -HUGE_VAL, sum = 0, peak = 0;
+    std::size_t n = 0;
+    for (const sim::SimSample& q : r.samples) {
+      peak = std::max(peak, std::fabs(q.input));
+      if (q.t + 1e-12 < from) continue;
+      const double y = q.x.theta + q.x.alpha;
+      lo = std::min(lo, y), hi = std::max(hi, y), sum += y, ++n;
+    }
+    if (n > 0)
+      err << "flatarm simulate: over the last " << number(s.t_end - from) << " s: final offset "
+          << number(std::fabs(sum / static_cast<double>(n) - s.plan.to[0])) << " rad, residual "
+          << number(0.5 * (hi - lo)) << " rad (half peak-to-peak of y); peak |V| = " << number(peak)
+          << " V\n";
+  }
   err << "flatarm simulate: CVODE " << r.stats.steps << " steps, " << r.stats.rhs_evals
       << " rhs evaluations, " << r.stats.pieces << " (re)starts; stick/slip switches " << r.stats.switches
       << " (" << r.stats.sticks << " stick, " << r.stats.slips << " slip); " << number(r.stats.seconds * 1e3)
@@ -273,6 +458,25 @@ void add_simulate_command(CLI::App& app, Commands& commands) {
   sub->add_flag(
       "--zoh", cmd->zoh,
       "sample the feed-forward at --rate and hold it (as firmware does; implied by --scalar float)");
+  sub->add_option("--control", cmd->control,
+                  "feedforward (open loop, default) or tracking (feed-forward + feedback from the encoders)")
+      ->type_name("feedforward|tracking");
+  sub->add_option("--control-rate", cmd->control_rate, "tracking: control rate [Hz] (default 1000)")
+      ->type_name("HZ");
+  sub->add_option("--encoder-counts", cmd->encoder_counts,
+                  "tracking: counts per revolution of the theta and alpha encoders (default 0 = exact)")
+      ->type_name("N");
+  sub->add_option("--noise", cmd->noise, "tracking: white noise on each measured angle [rad] (default 0)")
+      ->type_name("SIGMA");
+  sub->add_option("--seed", cmd->seed, "tracking: seed of the measurement noise (default 0)")->type_name("N");
+  sub->add_option("--poles", cmd->poles,
+                  "tracking: closed-loop poles of the y error [rad/s], one for all or five (default 15)")
+      ->type_name("P[,P2,P3,P4,P5]");
+  sub->add_option("--disturbance-noise", cmd->disturbance_noise,
+                  "tracking: observer's disturbance random walk [N m/sqrt(s)] (higher: faster)")
+      ->type_name("X");
+  sub->add_option("--voltage-limit", cmd->voltage_limit, "tracking: amplifier limit vmax [V] (default 15)")
+      ->type_name("V");
   sub->add_option("--output,-o", cmd->output, "write to FILE (atomically) instead of stdout")
       ->type_name("FILE");
   commands.add(sub, [cmd](std::ostream& out, std::ostream& err) { return run_simulate(*cmd, out, err); });

@@ -9,7 +9,8 @@ add_library(flatarm_sim STATIC
   plant.cpp
   friction.cpp
   cvode_session.cpp
-  simulate.cpp)
+  simulate.cpp
+  sampled.cpp)
 add_library(flatarm::sim ALIAS flatarm_sim)
 target_link_libraries(flatarm_sim PUBLIC flatarm::flatarm PRIVATE SUNDIALS::cvode flatarm_warnings)
 target_compile_features(flatarm_sim PUBLIC cxx_std_17)

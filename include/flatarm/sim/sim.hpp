@@ -5,5 +5,6 @@
 #include "flatarm/sim/energy.hpp"
 #include "flatarm/sim/input.hpp"
 #include "flatarm/sim/options.hpp"
+#include "flatarm/sim/sampled.hpp"
 #include "flatarm/sim/simulate.hpp"
 #include "flatarm/sim/state.hpp"

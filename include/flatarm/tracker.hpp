@@ -1,0 +1,340 @@
+#pragma once
+/// @file tracker.hpp
+/// Closed-loop tracking for the single link: the hold-aware feed-forward plus a feedback on
+/// the error of the flat output y = theta + alpha, from the two encoders (motor angle theta,
+/// joint deflection alpha), once per control period. Real-time: no allocation, no exceptions,
+/// no RTTI, no I/O; float and double.
+///
+/// Design (docs/tracking.md has the derivation and the numbers):
+///  - The error x~ = (theta - theta*, theta' - theta*', alpha - alpha*, alpha' - alpha*') about
+///    the planned motion obeys the model linearized about the move's end (Coulomb friction
+///    is a constant while the motor slips one way, so it drops out), plus a motor-side
+///    disturbance torque d: the mismatch in Coulomb, viscous friction and anything else the
+///    motor feels.
+///  - The flat map M (y = theta + alpha, y' = theta' + alpha', JL y'' = c y - Ks alpha,
+///    JL y''' = c y' - Ks alpha', c = m g h cos y) takes x~ to the flat error z~ = (e, e', e'', e''').
+///    In z~ the model is an integrator chain, e'''' = a . z~ + b dV, b = (Ks - c) Kg Km/(Rm JL Jh);
+///    with the integral of e, dV = -((a + k) . z~ + k_i int e)/b places the five poles of the
+///    error in y where the design puts them.
+///  - A steady-state Kalman filter on the error model (exact zero-order-hold discretization, d
+///    a random walk, the encoders' quantization as white noise) gives the rates and d from
+///    the quantized angles; the filter sees the applied voltage, so saturation does not wind it.
+///  - dV also cancels d (disturbance observer), the integral stops while the amplifier is
+///    saturated (anti-windup at vmax), and while the plan is at rest (before t1, after t2) the
+///    disturbance estimate is frozen and the integral stops inside a band: static friction
+///    holds the motor there, and an estimator or integrator that kept integrating against it
+///    would break the motor loose, overshoot and stick again (hunting).
+/// With the exact model and exact measurements the error stays zero and V is the
+/// feed-forward: the loop does not spoil the exact case.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "flatarm/feedforward.hpp"
+#include "flatarm/hold.hpp"
+#include "flatarm/inverse.hpp"
+#include "flatarm/jet.hpp"
+#include "flatarm/model.hpp"
+
+namespace flatarm {
+
+/// What the gains are designed from. Every field is overridable; the defaults are the design
+/// of docs/tracking.md for the paper's arm with 4096-count encoders at 1 kHz.
+template <class Scalar>
+struct TrackerDesign {
+  Scalar rate{Scalar(1000)};  ///< control rate [Hz]; the period T = 1/rate
+  /// Closed-loop poles of the error in y, s = -poles[i] [rad/s]: integral + the four flat states.
+  std::array<Scalar, 5> poles{{Scalar(15), Scalar(15), Scalar(15), Scalar(15), Scalar(15)}};
+  Scalar counts_per_rev{Scalar(4096)};  ///< encoder resolution the filter assumes; 0: exact angles
+  Scalar disturbance_noise{Scalar(5)};  ///< random-walk intensity of d [N m/sqrt(s)]
+  Scalar motor_noise{Scalar(1e-4)};     ///< unmodelled motor torque [N m sqrt(s)]
+  Scalar link_noise{Scalar(1e-4)};      ///< unmodelled link torque [N m sqrt(s)]
+  Scalar vmax{Scalar(15)};              ///< amplifier voltage limit [V]
+  /// |e| below which the integral stops while the plan is at rest [rad]; 0: one count on y
+  /// (2 pi/counts_per_rev), or 1e-6 rad with exact angles.
+  Scalar rest_band{Scalar(0)};
+};
+
+/// The gains the controller runs with: designed by design_tracker(), or set by hand.
+template <class Scalar>
+struct TrackerGains {
+  using Matrix5 = Eigen::Matrix<Scalar, 5, 5>;
+  using Vector5 = Eigen::Matrix<Scalar, 5, 1>;
+  Matrix5 Phi{Matrix5::Identity()};  ///< error-model transition over one period (states x~, d)
+  Vector5 Gamma{Vector5::Zero()};    ///< its response to 1 V held over the period
+  Eigen::Matrix<Scalar, 5, 2> L{Eigen::Matrix<Scalar, 5, 2>::Zero()};  ///< filter gain (theta, alpha)
+  Eigen::Matrix<Scalar, 1, 4> K{Eigen::Matrix<Scalar, 1, 4>::Zero()};  ///< V per unit of x~
+  Scalar ki{};                                                         ///< V per rad s of the integral of e
+  Scalar kd{};                  ///< V per N m of d (the disturbance cancellation)
+  Scalar period{Scalar(1e-3)};  ///< T [s]
+  Scalar vmax{Scalar(15)};      ///< |V| limit [V]
+  Scalar rest_band{};           ///< see TrackerDesign::rest_band [rad]
+  Scalar deadzone{};            ///< half an encoder count [rad]: innovations inside it carry no news
+  // For documentation and tests: the model in flat coordinates and the flat-state gains.
+  Eigen::Matrix<Scalar, 1, 4> a{Eigen::Matrix<Scalar, 1, 4>::Zero()};   ///< e'''' = a . z~ + b dV
+  Scalar b{};                                                           ///< [rad/(s^4 V)]
+  Eigen::Matrix<Scalar, 1, 4> kz{Eigen::Matrix<Scalar, 1, 4>::Zero()};  ///< V per unit of z~
+};
+
+enum class TrackerResult : std::uint8_t {
+  Ok = 0,
+  InvalidDesign,    ///< a design value is not finite or out of range
+  NotControllable,  ///< the model gives no path from V to y (b == 0) or a singular flat map
+  FilterDiverged,   ///< the Kalman iteration did not converge
+};
+
+constexpr const char* describe(TrackerResult r) noexcept {
+  switch (r) {
+    case TrackerResult::Ok: return "ok";
+    case TrackerResult::InvalidDesign: return "invalid tracker design value";
+    case TrackerResult::NotControllable: return "model not controllable from the voltage";
+    case TrackerResult::FilterDiverged: return "observer design did not converge";
+  }
+  return "unknown tracker result";
+}
+
+namespace detail {
+
+/// exp(X) by scaling and squaring of the Taylor series (design time only).
+template <class Scalar, int n>
+Eigen::Matrix<Scalar, n, n> expm(const Eigen::Matrix<Scalar, n, n>& X) noexcept {
+  using Mat = Eigen::Matrix<Scalar, n, n>;
+  Scalar norm = X.cwiseAbs().rowwise().sum().maxCoeff();
+  int squarings = 0;
+  while (norm > Scalar(0.25) && squarings < 60) norm *= Scalar(0.5), ++squarings;
+  const Mat Y = X * std::ldexp(Scalar(1), -squarings);
+  Mat E = Mat::Identity(), term = Mat::Identity();
+  for (int k = 1; k <= 16; ++k) {
+    term = (term * Y) / Scalar(k);
+    E += term;
+  }
+  for (int i = 0; i < squarings; ++i) E = (E * E).eval();
+  return E;
+}
+
+template <class Scalar>
+bool finite_positive(Scalar v) noexcept {
+  return std::isfinite(v) && v > Scalar(0);
+}
+
+}  // namespace detail
+
+/// Designs the gains for the model linearized about y_lin (the move's end is a good choice).
+/// On failure `out` is unchanged.
+template <class Scalar>
+TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar>& d, Scalar y_lin,
+                             TrackerGains<Scalar>& out) noexcept {
+  using M4 = Eigen::Matrix<Scalar, 4, 4>;
+  using M5 = Eigen::Matrix<Scalar, 5, 5>;
+  using M6 = Eigen::Matrix<Scalar, 6, 6>;
+  using V5 = Eigen::Matrix<Scalar, 5, 1>;
+  bool ok = detail::finite_positive(d.rate) && detail::finite_positive(d.disturbance_noise) &&
+            detail::finite_positive(d.motor_noise) && detail::finite_positive(d.link_noise) &&
+            detail::finite_positive(d.vmax) && std::isfinite(d.counts_per_rev) &&
+            d.counts_per_rev >= Scalar(0) && std::isfinite(d.rest_band) && d.rest_band >= Scalar(0) &&
+            std::isfinite(y_lin);
+  for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
+  if (!ok) return TrackerResult::InvalidDesign;
+
+  const Scalar T = Scalar(1) / d.rate;
+  const Scalar gv = Scalar(1) / md.volts_per_nm;  // motor torque per volt at standstill
+  const Scalar Bm = md.b + gv * md.k_emf;         // viscous plus back-emf damping
+  const Scalar c = md.mgh * std::cos(y_lin);      // gravity stiffness of the link about y_lin
+  const Scalar iJh = Scalar(1) / md.Jh, iJL = Scalar(1) / md.JL;
+
+  // Continuous error model, states (theta~, theta~', alpha~, alpha~', d), input dV.
+  M5 A = M5::Zero();
+  V5 B = V5::Zero();
+  A(0, 1) = 1;
+  A(1, 1) = -Bm * iJh, A(1, 2) = md.Ks * iJh, A(1, 4) = iJh;
+  A(2, 3) = 1;
+  A(3, 0) = c * iJL, A(3, 1) = Bm * iJh, A(3, 2) = (c - md.Ks) * iJL - md.Ks * iJh, A(3, 4) = -iJh;
+  B(1) = gv * iJh, B(3) = -gv * iJh;
+
+  // Flat coordinates and the companion form of the motion part.
+  M4 Mflat = M4::Zero();
+  Mflat(0, 0) = 1, Mflat(0, 2) = 1;
+  Mflat(1, 1) = 1, Mflat(1, 3) = 1;
+  Mflat(2, 0) = c * iJL, Mflat(2, 2) = (c - md.Ks) * iJL;
+  Mflat(3, 1) = c * iJL, Mflat(3, 3) = (c - md.Ks) * iJL;
+  const Scalar det = Mflat.determinant();
+  if (!(std::fabs(det) > Scalar(0)) || !std::isfinite(det)) return TrackerResult::NotControllable;
+  const M4 Az = Mflat * A.template topLeftCorner<4, 4>() * Mflat.inverse();
+  const Scalar bz = (Mflat * B.template head<4>())(3);
+  if (!(std::fabs(bz) > Scalar(0)) || !std::isfinite(bz)) return TrackerResult::NotControllable;
+
+  // prod (s + p_i) = s^5 + poly[4] s^4 + ... + poly[0], one factor at a time.
+  Scalar poly[6] = {1, 0, 0, 0, 0, 0};
+  for (int i = 0; i < 5; ++i) {
+    const Scalar p = d.poles[static_cast<std::size_t>(i)];
+    for (int j = i + 1; j >= 1; --j) poly[j] = poly[j - 1] + p * poly[j];
+    poly[0] = p * poly[0];
+  }
+  TrackerGains<Scalar> g;
+  g.a = Az.row(3);
+  g.b = bz;
+  for (int j = 0; j < 4; ++j) g.kz(j) = (g.a(j) + poly[j + 1]) / bz;
+  g.ki = poly[0] / bz;
+  g.K = g.kz * Mflat;
+  g.kd = -Scalar(1) / gv;
+
+  // Exact zero-order-hold discretization: exp([[A, B], [0, 0]] T).
+  M6 X = M6::Zero();
+  X.template topLeftCorner<5, 5>() = A * T;
+  X.template topRightCorner<5, 1>() = B * T;
+  const M6 E = detail::expm<Scalar, 6>(X);
+  g.Phi = E.template topLeftCorner<5, 5>();
+  g.Gamma = E.template topRightCorner<5, 1>();
+
+  // Steady-state Kalman gain (current-estimate form) by iterating the Riccati recursion.
+  V5 gm = V5::Zero(), gl = V5::Zero(), gd = V5::Zero();
+  gm(1) = iJh, gm(3) = -iJh;
+  gl(3) = iJL;
+  gd(4) = 1;
+  const M5 Q = T * (d.motor_noise * d.motor_noise * gm * gm.transpose() +
+                    d.link_noise * d.link_noise * gl * gl.transpose() +
+                    d.disturbance_noise * d.disturbance_noise * gd * gd.transpose());
+  const Scalar q =
+      d.counts_per_rev > Scalar(0) ? Scalar(6.283185307179586477) / d.counts_per_rev : Scalar(1e-6);
+  const Scalar r = q * q / Scalar(12);
+  Eigen::Matrix<Scalar, 2, 5> C = Eigen::Matrix<Scalar, 2, 5>::Zero();
+  C(0, 0) = 1, C(1, 2) = 1;
+  M5 P = Q + M5::Identity() * r;
+  Eigen::Matrix<Scalar, 5, 2> L = Eigen::Matrix<Scalar, 5, 2>::Zero();
+  bool converged = false;
+  const Scalar tol = sizeof(Scalar) >= 8 ? Scalar(1e-12) : Scalar(1e-6);
+  for (int it = 0; it < 100000 && !converged; ++it) {
+    Eigen::Matrix<Scalar, 2, 2> S = C * P * C.transpose();
+    S(0, 0) += r, S(1, 1) += r;
+    const Eigen::Matrix<Scalar, 5, 2> Ln = P * C.transpose() * S.inverse();
+    const M5 Pplus = (M5::Identity() - Ln * C) * P;
+    P = g.Phi * Pplus * g.Phi.transpose() + Q;
+    P = (Scalar(0.5) * (P + P.transpose())).eval();
+    const Scalar change = (Ln - L).cwiseAbs().maxCoeff(), size = Ln.cwiseAbs().maxCoeff();
+    L = Ln;
+    if (!std::isfinite(size)) return TrackerResult::FilterDiverged;
+    converged = it > 10 && change <= tol * size;
+  }
+  if (!converged) return TrackerResult::FilterDiverged;
+  g.L = L;
+  g.period = T;
+  g.vmax = d.vmax;
+  g.deadzone = d.counts_per_rev > Scalar(0) ? Scalar(0.5) * q : Scalar(0);
+  g.rest_band = d.rest_band > Scalar(0) ? d.rest_band : (d.counts_per_rev > Scalar(0) ? q : Scalar(1e-6));
+  out = g;
+  return TrackerResult::Ok;
+}
+
+/// One control cycle's result.
+template <class Scalar>
+struct TrackerOutput {
+  Scalar voltage{};       ///< V to hold over [t_k, t_k + T): feed-forward + feedback, within +-vmax
+  Scalar feedforward{};   ///< the hold-aware feed-forward part [V]
+  Scalar feedback{};      ///< voltage - feedforward (after the limit) [V]
+  Scalar error{};         ///< estimated y - y* at t_k [rad]
+  Scalar disturbance{};   ///< estimated motor-side disturbance torque [N m]
+  bool saturated{false};  ///< the limit cut the voltage this cycle
+  bool measured{true};    ///< false: a measurement was not finite; the feed-forward alone is output
+};
+
+/// The controller: the filter's and the integral's state between cycles.
+template <class ScalarT>
+class Tracker {
+ public:
+  using Scalar = ScalarT;
+  using SampleType = BasicSample<Scalar, Jet<Scalar>, MotionState<Scalar>>;
+
+  /// Designs the gains from the model (see design_tracker()) and resets. On failure *this is
+  /// unchanged.
+  TrackerResult configure(const Model<Scalar>& model, const TrackerDesign<Scalar>& design,
+                          Scalar y_lin) noexcept {
+    TrackerGains<Scalar> g;
+    const TrackerResult r = design_tracker(model, design, y_lin, g);
+    if (r != TrackerResult::Ok) return r;
+    gains_ = g;
+    reset();
+    return r;
+  }
+  /// Gains set by hand (overrides the design) and a reset.
+  void set_gains(const TrackerGains<Scalar>& g) noexcept {
+    gains_ = g;
+    reset();
+  }
+  const TrackerGains<Scalar>& gains() const noexcept { return gains_; }
+  Scalar period() const noexcept { return gains_.period; }
+
+  /// Zero error, zero disturbance, zero integral: the arm is where the plan starts.
+  void reset() noexcept {
+    x_.setZero();
+    integral_ = Scalar(0);
+  }
+
+  /// One cycle at t_k: encoder angles theta, alpha at t_k and the plan's hold sample for
+  /// [t_k, t_k + T) (sample_hold(); its states are at hold.t, between t_k and t_k + T).
+  void update(Scalar t_k, Scalar theta, Scalar alpha, const SampleType& hold,
+              TrackerOutput<Scalar>& out) noexcept {
+    const TrackerGains<Scalar>& g = gains_;
+    out.feedforward = hold.x.voltage;
+    const bool moving = hold.phase == Phase::Moving;
+    // The planned angles back at t_k from the hold sample (Taylor; O(h^3), h <= T).
+    const Scalar h = hold.t - t_k, hh = Scalar(0.5) * h * h;
+    const Scalar theta_ref = hold.x.theta - h * hold.x.theta_dot + hh * hold.x.theta_ddot;
+    const Scalar alpha_ref = hold.x.alpha - h * hold.x.alpha_dot + hh * hold.x.alpha_ddot;
+    out.measured = std::isfinite(theta) && std::isfinite(alpha) && std::isfinite(hold.x.voltage);
+    if (out.measured) {
+      // Correct the prediction with the measured error; at rest d is frozen (see the file comment).
+      // A prediction that rounds to the measured count agrees with it: only the part of the
+      // innovation beyond half a count is evidence (otherwise the filter would chase the
+      // quantization and put its sawtooth into V).
+      const Scalar r0 = dead(theta - theta_ref - x_(0), g.deadzone);
+      const Scalar r1 = dead(alpha - alpha_ref - x_(2), g.deadzone);
+      const int rows = moving ? 5 : 4;
+      for (int i = 0; i < rows; ++i) x_(i) += g.L(i, 0) * r0 + g.L(i, 1) * r1;
+    }
+    const Scalar e = x_(0) + x_(2);
+    Scalar dv = -(g.K(0) * x_(0) + g.K(1) * x_(1) + g.K(2) * x_(2) + g.K(3) * x_(3)) - g.ki * integral_ +
+                g.kd * x_(4);
+    if (!out.measured) dv = Scalar(0);
+    Scalar v = out.feedforward + dv;
+    out.saturated = false;
+    if (v > g.vmax) v = g.vmax, out.saturated = true;
+    if (v < -g.vmax) v = -g.vmax, out.saturated = true;
+    if (!std::isfinite(v)) v = Scalar(0);
+    const Scalar applied = v - out.feedforward;
+    // Integrate unless that would drive the amplifier further into its limit, or the plan is
+    // at rest and the error is inside the band.
+    const bool winding = out.saturated && ((v > Scalar(0)) == (e < Scalar(0)));
+    const bool resting = !moving && std::fabs(e) <= g.rest_band;
+    if (out.measured && !winding && !resting) integral_ += g.period * e;
+    out.voltage = v;
+    out.feedback = applied;
+    out.error = e;
+    out.disturbance = x_(4);
+    // Predict to t_k + T with the voltage actually applied.
+    if (out.measured && std::isfinite(applied)) x_ = g.Phi * x_ + g.Gamma * applied;
+  }
+
+ private:
+  static Scalar dead(Scalar r, Scalar w) noexcept { return r > w ? r - w : (r < -w ? r + w : Scalar(0)); }
+
+  TrackerGains<Scalar> gains_{};
+  Eigen::Matrix<Scalar, 5, 1> x_{Eigen::Matrix<Scalar, 5, 1>::Zero()};
+  Scalar integral_{};
+};
+
+/// One cycle of generator + controller: the hold sample of `ff` over [t_k, t_k + T) and the
+/// tracker's voltage for it. Returns the sample's phase.
+template <class FF, class Scalar>
+inline Phase track(const FF& ff, Tracker<Scalar>& tracker, Scalar t_k, Scalar theta, Scalar alpha,
+                   TrackerOutput<Scalar>& out, HoldRule rule = HoldRule::Middle) noexcept {
+  typename Tracker<Scalar>::SampleType s{};
+  const Phase phase = sample_hold(ff, t_k, tracker.period(), s, rule);
+  tracker.update(t_k, theta, alpha, s, out);
+  return phase;
+}
+
+}  // namespace flatarm
