@@ -57,27 +57,35 @@ struct TrackerDesign {
   /// |e| below which the integral stops while the plan is at rest [rad]; 0: one count on y
   /// (2 pi/counts_per_rev), or 1e-6 rad with exact angles.
   Scalar rest_band{Scalar(0)};
+  /// At rest, outside the band: the rate [V/s] at which a push against static friction grows
+  /// until the motor breaks away (0: no push; the integral alone, which is slow).
+  Scalar rest_ramp{Scalar(0)};
 };
 
 /// The gains the controller runs with: designed by design_tracker(), or set by hand.
 template <class Scalar>
 struct TrackerGains {
-  using Matrix5 = Eigen::Matrix<Scalar, 5, 5>;
-  using Vector5 = Eigen::Matrix<Scalar, 5, 1>;
+  // Unaligned storage: the gains live in caller-owned blocks (the C API's) of any alignment.
+  template <int r, int c>
+  using Mat =
+      Eigen::Matrix<Scalar, r, c, Eigen::DontAlign | (r == 1 && c > 1 ? Eigen::RowMajor : Eigen::ColMajor)>;
+  using Matrix5 = Mat<5, 5>;
+  using Vector5 = Mat<5, 1>;
   Matrix5 Phi{Matrix5::Identity()};  ///< error-model transition over one period (states x~, d)
   Vector5 Gamma{Vector5::Zero()};    ///< its response to 1 V held over the period
-  Eigen::Matrix<Scalar, 5, 2> L{Eigen::Matrix<Scalar, 5, 2>::Zero()};  ///< filter gain (theta, alpha)
-  Eigen::Matrix<Scalar, 1, 4> K{Eigen::Matrix<Scalar, 1, 4>::Zero()};  ///< V per unit of x~
-  Scalar ki{};                                                         ///< V per rad s of the integral of e
-  Scalar kd{};                  ///< V per N m of d (the disturbance cancellation)
-  Scalar period{Scalar(1e-3)};  ///< T [s]
-  Scalar vmax{Scalar(15)};      ///< |V| limit [V]
-  Scalar rest_band{};           ///< see TrackerDesign::rest_band [rad]
-  Scalar deadzone{};            ///< half an encoder count [rad]: innovations inside it carry no news
+  Mat<5, 2> L{Mat<5, 2>::Zero()};    ///< filter gain (theta, alpha)
+  Mat<1, 4> K{Mat<1, 4>::Zero()};    ///< V per unit of x~
+  Scalar ki{};                       ///< V per rad s of the integral of e
+  Scalar kd{};                       ///< V per N m of d (the disturbance cancellation)
+  Scalar period{Scalar(1e-3)};       ///< T [s]
+  Scalar vmax{Scalar(15)};           ///< |V| limit [V]
+  Scalar rest_band{};                ///< see TrackerDesign::rest_band [rad]
+  Scalar rest_ramp{};                ///< see TrackerDesign::rest_ramp [V/s]
+  Scalar deadzone{};                 ///< half an encoder count [rad]: innovations inside it carry no news
   // For documentation and tests: the model in flat coordinates and the flat-state gains.
-  Eigen::Matrix<Scalar, 1, 4> a{Eigen::Matrix<Scalar, 1, 4>::Zero()};   ///< e'''' = a . z~ + b dV
-  Scalar b{};                                                           ///< [rad/(s^4 V)]
-  Eigen::Matrix<Scalar, 1, 4> kz{Eigen::Matrix<Scalar, 1, 4>::Zero()};  ///< V per unit of z~
+  Mat<1, 4> a{Mat<1, 4>::Zero()};   ///< e'''' = a . z~ + b dV
+  Scalar b{};                       ///< [rad/(s^4 V)]
+  Mat<1, 4> kz{Mat<1, 4>::Zero()};  ///< V per unit of z~
 };
 
 enum class TrackerResult : std::uint8_t {
@@ -136,7 +144,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
             detail::finite_positive(d.motor_noise) && detail::finite_positive(d.link_noise) &&
             detail::finite_positive(d.vmax) && std::isfinite(d.counts_per_rev) &&
             d.counts_per_rev >= Scalar(0) && std::isfinite(d.rest_band) && d.rest_band >= Scalar(0) &&
-            std::isfinite(y_lin);
+            std::isfinite(d.rest_ramp) && d.rest_ramp >= Scalar(0) && std::isfinite(y_lin);
   for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
   if (!ok) return TrackerResult::InvalidDesign;
 
@@ -224,6 +232,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
   g.period = T;
   g.vmax = d.vmax;
   g.deadzone = d.counts_per_rev > Scalar(0) ? Scalar(0.5) * q : Scalar(0);
+  g.rest_ramp = d.rest_ramp;
   g.rest_band = d.rest_band > Scalar(0) ? d.rest_band : (d.counts_per_rev > Scalar(0) ? q : Scalar(1e-6));
   out = g;
   return TrackerResult::Ok;
@@ -271,6 +280,7 @@ class Tracker {
   void reset() noexcept {
     x_.setZero();
     integral_ = Scalar(0);
+    push_ = Scalar(0);
   }
 
   /// One cycle at t_k: encoder angles theta, alpha at t_k and the plan's hold sample for
@@ -299,6 +309,17 @@ class Tracker {
     Scalar dv = -(g.K(0) * x_(0) + g.K(1) * x_(1) + g.K(2) * x_(2) + g.K(3) * x_(3)) - g.ki * integral_ +
                 g.kd * x_(4);
     if (!out.measured) dv = Scalar(0);
+    // At rest, static friction holds the motor against any small dV: outside the band a push
+    // grows until the motor breaks away and ends the moment y is back inside (or across:
+    // then it starts over from zero the other way), so the motor stops, not hunts.
+    if (!moving && out.measured && std::fabs(e) > g.rest_band) {
+      const Scalar dir = e > Scalar(0) ? Scalar(-1) : Scalar(1);
+      if (push_ * dir < Scalar(0)) push_ = Scalar(0);
+      push_ += dir * g.rest_ramp * g.period;
+    } else {
+      push_ = Scalar(0);
+    }
+    dv += push_;
     Scalar v = out.feedforward + dv;
     out.saturated = false;
     if (v > g.vmax) v = g.vmax, out.saturated = true;
@@ -308,8 +329,7 @@ class Tracker {
     // Integrate unless that would drive the amplifier further into its limit, or the plan is
     // at rest and the error is inside the band.
     const bool winding = out.saturated && ((v > Scalar(0)) == (e < Scalar(0)));
-    const bool resting = !moving && std::fabs(e) <= g.rest_band;
-    if (out.measured && !winding && !resting) integral_ += g.period * e;
+    if (out.measured && !winding && moving) integral_ += g.period * e;
     out.voltage = v;
     out.feedback = applied;
     out.error = e;
@@ -322,8 +342,9 @@ class Tracker {
   static Scalar dead(Scalar r, Scalar w) noexcept { return r > w ? r - w : (r < -w ? r + w : Scalar(0)); }
 
   TrackerGains<Scalar> gains_{};
-  Eigen::Matrix<Scalar, 5, 1> x_{Eigen::Matrix<Scalar, 5, 1>::Zero()};
+  typename TrackerGains<Scalar>::Vector5 x_{TrackerGains<Scalar>::Vector5::Zero()};
   Scalar integral_{};
+  Scalar push_{};  ///< the rest push [V]
 };
 
 /// One cycle of generator + controller: the hold sample of `ff` over [t_k, t_k + T) and the
