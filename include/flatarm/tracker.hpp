@@ -19,11 +19,14 @@
 ///  - A steady-state Kalman filter on the error model (exact zero-order-hold discretization, d
 ///    a random walk, the encoders' quantization as white noise) gives the rates and d from
 ///    the quantized angles; the filter sees the applied voltage, so saturation does not wind it.
-///  - dV also cancels d (disturbance observer), the integral stops while the amplifier is
-///    saturated (anti-windup at vmax), and while the plan is at rest (before t1, after t2) the
-///    disturbance estimate is frozen and the integral stops inside a band: static friction
-///    holds the motor there, and an estimator or integrator that kept integrating against it
-///    would break the motor loose, overshoot and stick again (hunting).
+///  - dV also cancels d (disturbance observer); the integral stops while the amplifier is
+///    saturated (anti-windup at vmax). While the plan is at rest (before t1, after t2) the
+///    disturbance estimate and the integral are frozen: static friction holds the motor there,
+///    and an estimator or integrator that kept integrating against it would break the motor
+///    loose, overshoot and stick again (hunting).
+///  - An innovation smaller than half an encoder count is no evidence of an error (the
+///    prediction rounds to the count read): the filter ignores that part, so that with the exact
+///    model the quantized loop outputs the feed-forward unchanged.
 /// With the exact model and exact measurements the error stays zero and V is the
 /// feed-forward: the loop does not spoil the exact case.
 
@@ -54,12 +57,6 @@ struct TrackerDesign {
   Scalar motor_noise{Scalar(1e-4)};     ///< unmodelled motor torque [N m sqrt(s)]
   Scalar link_noise{Scalar(1e-4)};      ///< unmodelled link torque [N m sqrt(s)]
   Scalar vmax{Scalar(15)};              ///< amplifier voltage limit [V]
-  /// |e| below which the integral stops while the plan is at rest [rad]; 0: one count on y
-  /// (2 pi/counts_per_rev), or 1e-6 rad with exact angles.
-  Scalar rest_band{Scalar(0)};
-  /// At rest, outside the band: the rate [V/s] at which a push against static friction grows
-  /// until the motor breaks away (0: no push; the integral alone, which is slow).
-  Scalar rest_ramp{Scalar(0)};
 };
 
 /// The gains the controller runs with: designed by design_tracker(), or set by hand.
@@ -79,8 +76,6 @@ struct TrackerGains {
   Scalar kd{};                       ///< V per N m of d (the disturbance cancellation)
   Scalar period{Scalar(1e-3)};       ///< T [s]
   Scalar vmax{Scalar(15)};           ///< |V| limit [V]
-  Scalar rest_band{};                ///< see TrackerDesign::rest_band [rad]
-  Scalar rest_ramp{};                ///< see TrackerDesign::rest_ramp [V/s]
   Scalar deadzone{};                 ///< half an encoder count [rad]: innovations inside it carry no news
   // For documentation and tests: the model in flat coordinates and the flat-state gains.
   Mat<1, 4> a{Mat<1, 4>::Zero()};   ///< e'''' = a . z~ + b dV
@@ -143,8 +138,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
   bool ok = detail::finite_positive(d.rate) && detail::finite_positive(d.disturbance_noise) &&
             detail::finite_positive(d.motor_noise) && detail::finite_positive(d.link_noise) &&
             detail::finite_positive(d.vmax) && std::isfinite(d.counts_per_rev) &&
-            d.counts_per_rev >= Scalar(0) && std::isfinite(d.rest_band) && d.rest_band >= Scalar(0) &&
-            std::isfinite(d.rest_ramp) && d.rest_ramp >= Scalar(0) && std::isfinite(y_lin);
+            d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin);
   for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
   if (!ok) return TrackerResult::InvalidDesign;
 
@@ -214,7 +208,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
   M5 P = Q + M5::Identity() * r;
   Eigen::Matrix<Scalar, 5, 2> L = Eigen::Matrix<Scalar, 5, 2>::Zero();
   bool converged = false;
-  const Scalar tol = sizeof(Scalar) >= 8 ? Scalar(1e-12) : Scalar(1e-6);
+  const Scalar tol = sizeof(Scalar) >= 8 ? Scalar(1e-10) : Scalar(1e-5);
   for (int it = 0; it < 100000 && !converged; ++it) {
     Eigen::Matrix<Scalar, 2, 2> S = C * P * C.transpose();
     S(0, 0) += r, S(1, 1) += r;
@@ -232,8 +226,6 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
   g.period = T;
   g.vmax = d.vmax;
   g.deadzone = d.counts_per_rev > Scalar(0) ? Scalar(0.5) * q : Scalar(0);
-  g.rest_ramp = d.rest_ramp;
-  g.rest_band = d.rest_band > Scalar(0) ? d.rest_band : (d.counts_per_rev > Scalar(0) ? q : Scalar(1e-6));
   out = g;
   return TrackerResult::Ok;
 }
@@ -280,7 +272,6 @@ class Tracker {
   void reset() noexcept {
     x_.setZero();
     integral_ = Scalar(0);
-    push_ = Scalar(0);
   }
 
   /// One cycle at t_k: encoder angles theta, alpha at t_k and the plan's hold sample for
@@ -309,25 +300,16 @@ class Tracker {
     Scalar dv = -(g.K(0) * x_(0) + g.K(1) * x_(1) + g.K(2) * x_(2) + g.K(3) * x_(3)) - g.ki * integral_ +
                 g.kd * x_(4);
     if (!out.measured) dv = Scalar(0);
-    // At rest, static friction holds the motor against any small dV: outside the band a push
-    // grows until the motor breaks away and ends the moment y is back inside (or across:
-    // then it starts over from zero the other way), so the motor stops, not hunts.
-    if (!moving && out.measured && std::fabs(e) > g.rest_band) {
-      const Scalar dir = e > Scalar(0) ? Scalar(-1) : Scalar(1);
-      if (push_ * dir < Scalar(0)) push_ = Scalar(0);
-      push_ += dir * g.rest_ramp * g.period;
-    } else {
-      push_ = Scalar(0);
-    }
-    dv += push_;
     Scalar v = out.feedforward + dv;
     out.saturated = false;
     if (v > g.vmax) v = g.vmax, out.saturated = true;
     if (v < -g.vmax) v = -g.vmax, out.saturated = true;
     if (!std::isfinite(v)) v = Scalar(0);
     const Scalar applied = v - out.feedforward;
-    // Integrate unless that would drive the amplifier further into its limit, or the plan is
-    // at rest and the error is inside the band.
+    // Integrate while the plan moves, unless that would drive the amplifier further into its
+    // limit. At rest static friction holds the motor: an integral would wind against it until
+    // the motor broke loose, overshoot and stuck again (hunting); frozen, V at rest settles to
+    // a constant and the motor stays put.
     const bool winding = out.saturated && ((v > Scalar(0)) == (e < Scalar(0)));
     if (out.measured && !winding && moving) integral_ += g.period * e;
     out.voltage = v;
@@ -344,7 +326,6 @@ class Tracker {
   TrackerGains<Scalar> gains_{};
   typename TrackerGains<Scalar>::Vector5 x_{TrackerGains<Scalar>::Vector5::Zero()};
   Scalar integral_{};
-  Scalar push_{};  ///< the rest push [V]
 };
 
 /// One cycle of generator + controller: the hold sample of `ff` over [t_k, t_k + T) and the

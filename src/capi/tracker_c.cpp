@@ -66,7 +66,6 @@ void to_c(const flatarm::TrackerDesign<S>& d, typename CTypes<S>::Design& c) noe
   c.motor_noise = d.motor_noise;
   c.link_noise = d.link_noise;
   c.vmax = d.vmax;
-  c.rest_band = d.rest_band;
 }
 template <class S>
 flatarm::TrackerDesign<S> to_cpp(const typename CTypes<S>::Design& c) noexcept {
@@ -78,7 +77,6 @@ flatarm::TrackerDesign<S> to_cpp(const typename CTypes<S>::Design& c) noexcept {
   d.motor_noise = c.motor_noise;
   d.link_noise = c.link_noise;
   d.vmax = c.vmax;
-  d.rest_band = c.rest_band;
   return d;
 }
 

@@ -168,8 +168,8 @@ bool resolve_tracking(const SimulateCommand& cmd, Setup& s, std::string& error) 
     }
     s.sampled.counts = static_cast<std::uint32_t>(counts);
   }
-  // The filter assumes the encoders it is given; exact angles: its default 4096-count model.
-  if (s.sampled.counts > 0) s.design.counts_per_rev = static_cast<double>(s.sampled.counts);
+  // The filter assumes the encoders it is given (0: exact angles).
+  s.design.counts_per_rev = static_cast<double>(s.sampled.counts);
   if (!cmd.noise.empty()) {
     if (!parse_option(cmd.noise, "--noise", s.sampled.noise, error)) return false;
     if (s.sampled.noise < 0) {
@@ -313,7 +313,6 @@ sim::Simulation simulate_tracking(const Setup& s) {
   d.motor_noise = Scalar(s.design.motor_noise);
   d.link_noise = Scalar(s.design.link_noise);
   d.vmax = Scalar(s.design.vmax);
-  d.rest_band = Scalar(s.design.rest_band);
   auto tracker = std::make_shared<Tracker<Scalar>>();
   if (tracker->configure(gen.model(), d, Scalar(s.plan.to[0])) != TrackerResult::Ok) {
     sim::Simulation r;

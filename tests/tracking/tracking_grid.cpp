@@ -15,8 +15,13 @@ int main(int argc, char** argv) {
   if (const char* p = std::getenv("POLE"))
     for (double& x : su.design.poles) x = std::atof(p);
   if (const char* p = std::getenv("POLES"))
-    for (std::size_t i = 0; i < 5; ++i) su.design.poles[i] = std::strtod(i == 0 ? p : std::strchr(p, ',') ? (p = std::strchr(p, ',') + 1) : p, nullptr);
+    for (std::size_t i = 0; i < 5; ++i)
+      su.design.poles[i] = std::strtod(i == 0                ? p
+                                       : std::strchr(p, ',') ? (p = std::strchr(p, ',') + 1)
+                                                             : p,
+                                       nullptr);
   if (const char* p = std::getenv("DNOISE")) su.design.disturbance_noise = std::atof(p);
+  if (const char* p = std::getenv("DCOUNTS")) su.design.counts_per_rev = std::atof(p);
   if (const char* p = std::getenv("MNOISE")) su.design.motor_noise = std::atof(p);
   if (const char* p = std::getenv("LNOISE")) su.design.link_noise = std::atof(p);
   if (const char* p = std::getenv("OPEN")) su.closed = std::atoi(p) == 0;

@@ -42,10 +42,9 @@ typedef struct flatarm_tracker_design_f {
   float motor_noise;       /* observer: unmodelled motor torque [N m sqrt(s)] */
   float link_noise;        /* observer: unmodelled link torque [N m sqrt(s)] */
   float vmax;              /* amplifier limit [V] */
-  float rest_band;         /* |error| that stops the integral at rest [rad]; 0: one count */
 } flatarm_tracker_design_f;
 typedef struct flatarm_tracker_design_d {
-  double rate, poles[5], counts_per_rev, disturbance_noise, motor_noise, link_noise, vmax, rest_band;
+  double rate, poles[5], counts_per_rev, disturbance_noise, motor_noise, link_noise, vmax;
 } flatarm_tracker_design_d;
 
 /* One control cycle's result (flatarm::TrackerOutput). */
