@@ -33,6 +33,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -51,7 +52,7 @@ template <class Scalar>
 struct TrackerDesign {
   Scalar rate{Scalar(1000)};  ///< control rate [Hz]; the period T = 1/rate
   /// Closed-loop poles of the error in y, s = -poles[i] [rad/s]: integral + the four flat states.
-  std::array<Scalar, 5> poles{{Scalar(15), Scalar(15), Scalar(15), Scalar(15), Scalar(15)}};
+  std::array<Scalar, 5> poles{{Scalar(25), Scalar(25), Scalar(25), Scalar(25), Scalar(25)}};
   Scalar counts_per_rev{Scalar(4096)};  ///< encoder resolution the filter assumes; 0: exact angles
   Scalar disturbance_noise{Scalar(5)};  ///< random-walk intensity of d [N m/sqrt(s)]
   Scalar motor_noise{Scalar(1e-4)};     ///< unmodelled motor torque [N m sqrt(s)]
@@ -126,6 +127,22 @@ bool finite_positive(Scalar v) noexcept {
 
 }  // namespace detail
 
+template <class Scalar>
+TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar>& d, Scalar y_lin,
+                             TrackerGains<Scalar>& out) noexcept;
+
+namespace detail {
+template <class To, class From>
+Model<To> cast_model(const Model<From>& m) noexcept {
+  Model<To> o;
+  o.mgh = To(m.mgh), o.Ks = To(m.Ks), o.inv_Ks = To(m.inv_Ks), o.JL = To(m.JL), o.Jh = To(m.Jh);
+  o.b = To(m.b), o.fc = To(m.fc), o.k_emf = To(m.k_emf), o.amps_per_nm = To(m.amps_per_nm), o.Rm = To(m.Rm);
+  o.alpha_per_sin = To(m.alpha_per_sin), o.alpha_per_yddot = To(m.alpha_per_yddot);
+  o.volts_per_nm = To(m.volts_per_nm);
+  return o;
+}
+}  // namespace detail
+
 /// Designs the gains for the model linearized about y_lin (the move's end is a good choice).
 /// On failure `out` is unchanged.
 template <class Scalar>
@@ -141,93 +158,119 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
             d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin);
   for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
   if (!ok) return TrackerResult::InvalidDesign;
+  if constexpr (!std::is_same_v<Scalar, double>) {
+    // The Riccati iteration needs double's range (the quantization variance is ~1e-7 rad^2 and
+    // the gains ~1e3): design in double, run in Scalar. Design time only.
+    TrackerDesign<double> dd;
+    dd.rate = double(d.rate);
+    for (std::size_t i = 0; i < 5; ++i) dd.poles[i] = double(d.poles[i]);
+    dd.counts_per_rev = double(d.counts_per_rev);
+    dd.disturbance_noise = double(d.disturbance_noise);
+    dd.motor_noise = double(d.motor_noise);
+    dd.link_noise = double(d.link_noise);
+    dd.vmax = double(d.vmax);
+    TrackerGains<double> gd;
+    const TrackerResult r = design_tracker(detail::cast_model<double>(md), dd, double(y_lin), gd);
+    if (r != TrackerResult::Ok) return r;
+    TrackerGains<Scalar> g;
+    g.Phi = gd.Phi.template cast<Scalar>();
+    g.Gamma = gd.Gamma.template cast<Scalar>();
+    g.L = gd.L.template cast<Scalar>();
+    g.K = gd.K.template cast<Scalar>();
+    g.a = gd.a.template cast<Scalar>();
+    g.kz = gd.kz.template cast<Scalar>();
+    g.ki = Scalar(gd.ki), g.kd = Scalar(gd.kd), g.period = Scalar(gd.period), g.vmax = Scalar(gd.vmax);
+    g.deadzone = Scalar(gd.deadzone), g.b = Scalar(gd.b);
+    out = g;
+    return r;
+  } else {
+    const Scalar T = Scalar(1) / d.rate;
+    const Scalar gv = Scalar(1) / md.volts_per_nm;  // motor torque per volt at standstill
+    const Scalar Bm = md.b + gv * md.k_emf;         // viscous plus back-emf damping
+    const Scalar c = md.mgh * std::cos(y_lin);      // gravity stiffness of the link about y_lin
+    const Scalar iJh = Scalar(1) / md.Jh, iJL = Scalar(1) / md.JL;
 
-  const Scalar T = Scalar(1) / d.rate;
-  const Scalar gv = Scalar(1) / md.volts_per_nm;  // motor torque per volt at standstill
-  const Scalar Bm = md.b + gv * md.k_emf;         // viscous plus back-emf damping
-  const Scalar c = md.mgh * std::cos(y_lin);      // gravity stiffness of the link about y_lin
-  const Scalar iJh = Scalar(1) / md.Jh, iJL = Scalar(1) / md.JL;
+    // Continuous error model, states (theta~, theta~', alpha~, alpha~', d), input dV.
+    M5 A = M5::Zero();
+    V5 B = V5::Zero();
+    A(0, 1) = 1;
+    A(1, 1) = -Bm * iJh, A(1, 2) = md.Ks * iJh, A(1, 4) = iJh;
+    A(2, 3) = 1;
+    A(3, 0) = c * iJL, A(3, 1) = Bm * iJh, A(3, 2) = (c - md.Ks) * iJL - md.Ks * iJh, A(3, 4) = -iJh;
+    B(1) = gv * iJh, B(3) = -gv * iJh;
 
-  // Continuous error model, states (theta~, theta~', alpha~, alpha~', d), input dV.
-  M5 A = M5::Zero();
-  V5 B = V5::Zero();
-  A(0, 1) = 1;
-  A(1, 1) = -Bm * iJh, A(1, 2) = md.Ks * iJh, A(1, 4) = iJh;
-  A(2, 3) = 1;
-  A(3, 0) = c * iJL, A(3, 1) = Bm * iJh, A(3, 2) = (c - md.Ks) * iJL - md.Ks * iJh, A(3, 4) = -iJh;
-  B(1) = gv * iJh, B(3) = -gv * iJh;
+    // Flat coordinates and the companion form of the motion part.
+    M4 Mflat = M4::Zero();
+    Mflat(0, 0) = 1, Mflat(0, 2) = 1;
+    Mflat(1, 1) = 1, Mflat(1, 3) = 1;
+    Mflat(2, 0) = c * iJL, Mflat(2, 2) = (c - md.Ks) * iJL;
+    Mflat(3, 1) = c * iJL, Mflat(3, 3) = (c - md.Ks) * iJL;
+    const Scalar det = Mflat.determinant();
+    if (!(std::fabs(det) > Scalar(0)) || !std::isfinite(det)) return TrackerResult::NotControllable;
+    const M4 Az = Mflat * A.template topLeftCorner<4, 4>() * Mflat.inverse();
+    const Scalar bz = (Mflat * B.template head<4>())(3);
+    if (!(std::fabs(bz) > Scalar(0)) || !std::isfinite(bz)) return TrackerResult::NotControllable;
 
-  // Flat coordinates and the companion form of the motion part.
-  M4 Mflat = M4::Zero();
-  Mflat(0, 0) = 1, Mflat(0, 2) = 1;
-  Mflat(1, 1) = 1, Mflat(1, 3) = 1;
-  Mflat(2, 0) = c * iJL, Mflat(2, 2) = (c - md.Ks) * iJL;
-  Mflat(3, 1) = c * iJL, Mflat(3, 3) = (c - md.Ks) * iJL;
-  const Scalar det = Mflat.determinant();
-  if (!(std::fabs(det) > Scalar(0)) || !std::isfinite(det)) return TrackerResult::NotControllable;
-  const M4 Az = Mflat * A.template topLeftCorner<4, 4>() * Mflat.inverse();
-  const Scalar bz = (Mflat * B.template head<4>())(3);
-  if (!(std::fabs(bz) > Scalar(0)) || !std::isfinite(bz)) return TrackerResult::NotControllable;
+    // prod (s + p_i) = s^5 + poly[4] s^4 + ... + poly[0], one factor at a time.
+    Scalar poly[6] = {1, 0, 0, 0, 0, 0};
+    for (int i = 0; i < 5; ++i) {
+      const Scalar p = d.poles[static_cast<std::size_t>(i)];
+      for (int j = i + 1; j >= 1; --j) poly[j] = poly[j - 1] + p * poly[j];
+      poly[0] = p * poly[0];
+    }
+    TrackerGains<Scalar> g;
+    g.a = Az.row(3);
+    g.b = bz;
+    for (int j = 0; j < 4; ++j) g.kz(j) = (g.a(j) + poly[j + 1]) / bz;
+    g.ki = poly[0] / bz;
+    g.K = g.kz * Mflat;
+    g.kd = -Scalar(1) / gv;
 
-  // prod (s + p_i) = s^5 + poly[4] s^4 + ... + poly[0], one factor at a time.
-  Scalar poly[6] = {1, 0, 0, 0, 0, 0};
-  for (int i = 0; i < 5; ++i) {
-    const Scalar p = d.poles[static_cast<std::size_t>(i)];
-    for (int j = i + 1; j >= 1; --j) poly[j] = poly[j - 1] + p * poly[j];
-    poly[0] = p * poly[0];
+    // Exact zero-order-hold discretization: exp([[A, B], [0, 0]] T).
+    M6 X = M6::Zero();
+    X.template topLeftCorner<5, 5>() = A * T;
+    X.template topRightCorner<5, 1>() = B * T;
+    const M6 E = detail::expm<Scalar, 6>(X);
+    g.Phi = E.template topLeftCorner<5, 5>();
+    g.Gamma = E.template topRightCorner<5, 1>();
+
+    // Steady-state Kalman gain (current-estimate form) by iterating the Riccati recursion.
+    V5 gm = V5::Zero(), gl = V5::Zero(), gd = V5::Zero();
+    gm(1) = iJh, gm(3) = -iJh;
+    gl(3) = iJL;
+    gd(4) = 1;
+    const M5 Q = T * (d.motor_noise * d.motor_noise * gm * gm.transpose() +
+                      d.link_noise * d.link_noise * gl * gl.transpose() +
+                      d.disturbance_noise * d.disturbance_noise * gd * gd.transpose());
+    const Scalar q =
+        d.counts_per_rev > Scalar(0) ? Scalar(6.283185307179586477) / d.counts_per_rev : Scalar(1e-6);
+    const Scalar r = q * q / Scalar(12);
+    Eigen::Matrix<Scalar, 2, 5> C = Eigen::Matrix<Scalar, 2, 5>::Zero();
+    C(0, 0) = 1, C(1, 2) = 1;
+    M5 P = Q + M5::Identity() * r;
+    Eigen::Matrix<Scalar, 5, 2> L = Eigen::Matrix<Scalar, 5, 2>::Zero();
+    bool converged = false;
+    const Scalar tol = sizeof(Scalar) >= 8 ? Scalar(1e-10) : Scalar(1e-5);
+    for (int it = 0; it < 100000 && !converged; ++it) {
+      Eigen::Matrix<Scalar, 2, 2> S = C * P * C.transpose();
+      S(0, 0) += r, S(1, 1) += r;
+      const Eigen::Matrix<Scalar, 5, 2> Ln = P * C.transpose() * S.inverse();
+      const M5 Pplus = (M5::Identity() - Ln * C) * P;
+      P = g.Phi * Pplus * g.Phi.transpose() + Q;
+      P = (Scalar(0.5) * (P + P.transpose())).eval();
+      const Scalar change = (Ln - L).cwiseAbs().maxCoeff(), size = Ln.cwiseAbs().maxCoeff();
+      L = Ln;
+      if (!std::isfinite(size)) return TrackerResult::FilterDiverged;
+      converged = it > 10 && change <= tol * size;
+    }
+    if (!converged) return TrackerResult::FilterDiverged;
+    g.L = L;
+    g.period = T;
+    g.vmax = d.vmax;
+    g.deadzone = d.counts_per_rev > Scalar(0) ? Scalar(0.5) * q : Scalar(0);
+    out = g;
+    return TrackerResult::Ok;
   }
-  TrackerGains<Scalar> g;
-  g.a = Az.row(3);
-  g.b = bz;
-  for (int j = 0; j < 4; ++j) g.kz(j) = (g.a(j) + poly[j + 1]) / bz;
-  g.ki = poly[0] / bz;
-  g.K = g.kz * Mflat;
-  g.kd = -Scalar(1) / gv;
-
-  // Exact zero-order-hold discretization: exp([[A, B], [0, 0]] T).
-  M6 X = M6::Zero();
-  X.template topLeftCorner<5, 5>() = A * T;
-  X.template topRightCorner<5, 1>() = B * T;
-  const M6 E = detail::expm<Scalar, 6>(X);
-  g.Phi = E.template topLeftCorner<5, 5>();
-  g.Gamma = E.template topRightCorner<5, 1>();
-
-  // Steady-state Kalman gain (current-estimate form) by iterating the Riccati recursion.
-  V5 gm = V5::Zero(), gl = V5::Zero(), gd = V5::Zero();
-  gm(1) = iJh, gm(3) = -iJh;
-  gl(3) = iJL;
-  gd(4) = 1;
-  const M5 Q = T * (d.motor_noise * d.motor_noise * gm * gm.transpose() +
-                    d.link_noise * d.link_noise * gl * gl.transpose() +
-                    d.disturbance_noise * d.disturbance_noise * gd * gd.transpose());
-  const Scalar q =
-      d.counts_per_rev > Scalar(0) ? Scalar(6.283185307179586477) / d.counts_per_rev : Scalar(1e-6);
-  const Scalar r = q * q / Scalar(12);
-  Eigen::Matrix<Scalar, 2, 5> C = Eigen::Matrix<Scalar, 2, 5>::Zero();
-  C(0, 0) = 1, C(1, 2) = 1;
-  M5 P = Q + M5::Identity() * r;
-  Eigen::Matrix<Scalar, 5, 2> L = Eigen::Matrix<Scalar, 5, 2>::Zero();
-  bool converged = false;
-  const Scalar tol = sizeof(Scalar) >= 8 ? Scalar(1e-10) : Scalar(1e-5);
-  for (int it = 0; it < 100000 && !converged; ++it) {
-    Eigen::Matrix<Scalar, 2, 2> S = C * P * C.transpose();
-    S(0, 0) += r, S(1, 1) += r;
-    const Eigen::Matrix<Scalar, 5, 2> Ln = P * C.transpose() * S.inverse();
-    const M5 Pplus = (M5::Identity() - Ln * C) * P;
-    P = g.Phi * Pplus * g.Phi.transpose() + Q;
-    P = (Scalar(0.5) * (P + P.transpose())).eval();
-    const Scalar change = (Ln - L).cwiseAbs().maxCoeff(), size = Ln.cwiseAbs().maxCoeff();
-    L = Ln;
-    if (!std::isfinite(size)) return TrackerResult::FilterDiverged;
-    converged = it > 10 && change <= tol * size;
-  }
-  if (!converged) return TrackerResult::FilterDiverged;
-  g.L = L;
-  g.period = T;
-  g.vmax = d.vmax;
-  g.deadzone = d.counts_per_rev > Scalar(0) ? Scalar(0.5) * q : Scalar(0);
-  out = g;
-  return TrackerResult::Ok;
 }
 
 /// One control cycle's result.

@@ -2,3 +2,14 @@
 #CVODE plant and the mismatch targets.
 add_executable(tracking_grid tracking_grid.cpp)
     target_link_libraries(tracking_grid PRIVATE flatarm::sim flatarm::flatarm flatarm_warnings)
+
+add_executable(test_tracker test_tracker.cpp)
+target_link_libraries(test_tracker PRIVATE flatarm_test_support flatarm_alloc_counter)
+gtest_discover_tests(test_tracker PROPERTIES LABELS "core;tracking")
+
+# The real-time contract: the tracker builds and runs without exceptions and RTTI.
+add_executable(rt_tracker rt_tracker.cpp)
+target_link_libraries(rt_tracker PRIVATE flatarm::flatarm flatarm_warnings)
+target_compile_options(rt_tracker PRIVATE -fno-exceptions -fno-rtti)
+add_test(NAME tracking.no_exceptions_no_rtti COMMAND rt_tracker)
+set_tests_properties(tracking.no_exceptions_no_rtti PROPERTIES LABELS "core;tracking")
