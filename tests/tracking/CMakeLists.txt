@@ -13,3 +13,7 @@ target_link_libraries(rt_tracker PRIVATE flatarm::flatarm flatarm_warnings)
 target_compile_options(rt_tracker PRIVATE -fno-exceptions -fno-rtti)
 add_test(NAME tracking.no_exceptions_no_rtti COMMAND rt_tracker)
 set_tests_properties(tracking.no_exceptions_no_rtti PROPERTIES LABELS "core;tracking")
+
+add_executable(test_tracking_loop test_tracking_loop.cpp)
+target_link_libraries(test_tracking_loop PRIVATE flatarm::sim flatarm_test_support)
+gtest_discover_tests(test_tracking_loop PROPERTIES LABELS "sim;tracking" TIMEOUT 120)
