@@ -469,7 +469,7 @@ void add_simulate_command(CLI::App& app, Commands& commands) {
       ->type_name("SIGMA");
   sub->add_option("--seed", cmd->seed, "tracking: seed of the measurement noise (default 0)")->type_name("N");
   sub->add_option("--poles", cmd->poles,
-                  "tracking: closed-loop poles of the y error [rad/s], one for all or five (default 15)")
+                  "tracking: closed-loop poles of the y error [rad/s], one for all or five (default 25)")
       ->type_name("P[,P2,P3,P4,P5]");
   sub->add_option("--disturbance-noise", cmd->disturbance_noise,
                   "tracking: observer's disturbance random walk [N m/sqrt(s)] (higher: faster)")

@@ -1,9 +1,12 @@
 #include "plant.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
+#include "flatarm/sim/sampled.hpp"
 #include "flatarm/sim/simulate.hpp"
+#include "flatarm/tracker.hpp"
 
 namespace flatarm::compare {
 
@@ -45,6 +48,30 @@ Trace simulate(const Strategy& s, const Parameters<double>& plant, double y1, do
     sim::Options o;
     o.output_times = times;
     const sim::Simulation r = sim::simulate(plant, in, x, 0.0, t_end, o);
+    if (!r.ok()) fail(r);
+    for (const sim::SimSample& k : r.samples) append(tr, s, k.t, k.x, k.input);
+    return tr;
+  }
+  if (s.kind() == StrategyKind::FlatTracking) {
+    // The core's tracker once per period from 4096-count encoders, its voltage held.
+    const Generator<double>& gen = s.flat();
+    Tracker<double> tracker;
+    Sample<double> end{};
+    gen.sample(gen.t_end(), end);
+    TrackerDesign<double> design;
+    design.rate = 1.0 / opt.dt;
+    if (tracker.configure(gen.model(), design, end.y[0]) != TrackerResult::Ok)
+      throw std::runtime_error("compare: tracker design failed");
+    sim::SampledOptions so;
+    so.rate = 1.0 / opt.dt;
+    so.counts = 4096;
+    so.solver.output_times = times;
+    auto controller = [&](std::uint64_t k, double, const sim::Encoders& m) {
+      TrackerOutput<double> out;
+      track(gen, tracker, static_cast<double>(k) * opt.dt, m.theta, m.alpha, out);
+      return out.voltage;
+    };
+    const sim::Simulation r = sim::simulate_sampled(plant, controller, x, 0.0, t_end, so);
     if (!r.ok()) fail(r);
     for (const sim::SimSample& k : r.samples) append(tr, s, k.t, k.x, k.input);
     return tr;

@@ -11,6 +11,7 @@ const char* strategy_name(StrategyKind k) {
   switch (k) {
     case StrategyKind::Flat: return "flat";
     case StrategyKind::FlatFeedback: return "flat+fb";
+    case StrategyKind::FlatTracking: return "flat+tracking";
     case StrategyKind::Rigid: return "rigid";
     case StrategyKind::RigidZV: return "rigid+ZV";
     case StrategyKind::RigidZVD: return "rigid+ZVD";
@@ -67,7 +68,7 @@ Strategy::Strategy(StrategyKind kind, const Parameters<double>& planner, const M
 }
 
 double Strategy::feedforward(double t) const {
-  if (kind_ == StrategyKind::Flat || kind_ == StrategyKind::FlatFeedback) {
+  if (is_flat()) {
     Sample<double> s;
     flat_.sample(t, s);
     return s.x.voltage;
@@ -76,7 +77,8 @@ double Strategy::feedforward(double t) const {
 }
 
 double Strategy::correction(double t, const MotorMeasurement& m) const {
-  if (!uses_measurement()) return 0.0;
+  // flat+tracking keeps state between cycles: compare::simulate() runs its tracker itself.
+  if (!uses_measurement() || kind_ == StrategyKind::FlatTracking) return 0.0;
   if (kind_ == StrategyKind::RigidZVDFeedback) {
     const RigidJet r = rigid_.at(t);  // rigid: the planned motor angle is the arm angle
     return gains_.kp * (r.theta - m.theta) + gains_.kd * (r.theta_dot - m.theta_dot);
@@ -87,8 +89,7 @@ double Strategy::correction(double t, const MotorMeasurement& m) const {
 }
 
 std::vector<double> Strategy::breakpoints() const {
-  if (kind_ == StrategyKind::Flat || kind_ == StrategyKind::FlatFeedback)
-    return sim::feedforward_input(flat_).breakpoints;
+  if (is_flat()) return sim::feedforward_input(flat_).breakpoints;
   // The shaped reference is a sum of C4 copies of the rest-to-rest polynomial: each copy's
   // start and end, and the sign of theta' (>= 0 for a monotone move: only at the ends).
   std::vector<double> out;
@@ -100,7 +101,7 @@ std::vector<double> Strategy::breakpoints() const {
 }
 
 double Strategy::reference(double t) const {
-  if (kind_ == StrategyKind::Flat || kind_ == StrategyKind::FlatFeedback) {
+  if (is_flat()) {
     Sample<double> s;
     flat_.sample(t, s);
     return s.y[0];

@@ -11,15 +11,17 @@
 
 namespace flatarm::compare {
 
-enum class StrategyKind { Flat, FlatFeedback, Rigid, RigidZV, RigidZVD, RigidZVDFeedback };
+enum class StrategyKind { Flat, FlatFeedback, FlatTracking, Rigid, RigidZV, RigidZVD, RigidZVDFeedback };
 
-inline constexpr StrategyKind kAllStrategies[] = {StrategyKind::Flat,     StrategyKind::FlatFeedback,
-                                                  StrategyKind::Rigid,    StrategyKind::RigidZV,
-                                                  StrategyKind::RigidZVD, StrategyKind::RigidZVDFeedback};
+inline constexpr StrategyKind kAllStrategies[] = {
+    StrategyKind::Flat,    StrategyKind::FlatFeedback, StrategyKind::FlatTracking,    StrategyKind::Rigid,
+    StrategyKind::RigidZV, StrategyKind::RigidZVD,     StrategyKind::RigidZVDFeedback};
 
-/// "flat", "flat+fb", "rigid", "rigid+ZV", "rigid+ZVD", "rigid+ZVD+fb". The last is the
-/// practitioner's usual stack (shaped trajectory, computed torque, PD on the motor), added so
-/// that feedback is compared on both feed-forwards; it uses the same gains as flat+fb.
+/// "flat", "flat+fb", "flat+tracking", "rigid", "rigid+ZV", "rigid+ZVD", "rigid+ZVD+fb".
+/// flat+tracking is the core's closed loop (flatarm/tracker.hpp) with 4096-count encoders on
+/// theta and alpha. rigid+ZVD+fb is the practitioner's usual stack (shaped trajectory, computed
+/// torque, PD on the motor), added so that feedback is compared on both feed-forwards; it uses
+/// the same gains as flat+fb.
 const char* strategy_name(StrategyKind k);
 
 /// A rest-to-rest move of the flat output from y1 to y2 starting at t = 0.
@@ -60,8 +62,11 @@ class Strategy {
   StrategyKind kind() const { return kind_; }
   /// Whether voltage() depends on the measurement (then the loop is closed).
   bool uses_measurement() const {
-    return kind_ == StrategyKind::FlatFeedback || kind_ == StrategyKind::RigidZVDFeedback;
+    return kind_ == StrategyKind::FlatFeedback || kind_ == StrategyKind::RigidZVDFeedback ||
+           kind_ == StrategyKind::FlatTracking;
   }
+  /// The flat plan (every strategy plans it; the flat ones use it).
+  const Generator<double>& flat() const { return flat_; }
   /// V = feedforward(t) + correction(t, m).
   double voltage(double t, const MotorMeasurement& m) const { return feedforward(t) + correction(t, m); }
   /// The open-loop part of V (the whole of it for every strategy but flat+fb).
@@ -78,6 +83,10 @@ class Strategy {
   double end_time() const;
 
  private:
+  bool is_flat() const {
+    return kind_ == StrategyKind::Flat || kind_ == StrategyKind::FlatFeedback ||
+           kind_ == StrategyKind::FlatTracking;
+  }
   StrategyKind kind_;
   Move move_;
   Parameters<double> planner_;

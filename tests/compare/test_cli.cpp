@@ -19,10 +19,10 @@ TEST(CompareCli, SmallGridCsvDeterministic) {
   ASSERT_EQ(b.status, 0) << b.err;
   EXPECT_EQ(a.out, b.out);
   const auto lines = split(a.out, '\n');
-  ASSERT_EQ(lines.size(), 1u + 12u + 1u);  // header, 6 strategies x (exact, fc+10 %), final ""
+  ASSERT_EQ(lines.size(), 1u + 14u + 1u);  // header, 7 strategies x (exact, fc+10 %), final ""
   EXPECT_EQ(lines[0].rfind("move,y1,y2,duration,param,error_pct,strategy,", 0), 0u);
   EXPECT_EQ(lines[1].rfind("fast,0,0.06,0.5,none,0,flat,", 0), 0u) << lines[1];
-  EXPECT_EQ(lines[12].rfind("fast,0,0.06,0.5,fc,10,rigid+ZVD+fb,", 0), 0u) << lines[12];
+  EXPECT_EQ(lines[14].rfind("fast,0,0.06,0.5,fc,10,rigid+ZVD+fb,", 0), 0u) << lines[14];
 }
 
 TEST(CompareCli, BadInput) {

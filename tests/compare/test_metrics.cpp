@@ -45,11 +45,11 @@ TEST(CompareGrid, OrderAndSize) {
   fc::GridOptions q;
   q.quick = true;
   const auto quick = fc::grid(q);
-  ASSERT_EQ(quick.size(), 6u * (1 + 5 * 2));  // strategies x (exact + 5 parameters x 2 levels)
+  ASSERT_EQ(quick.size(), 7u * (1 + 5 * 2));  // strategies x (exact + 5 parameters x 2 levels)
   EXPECT_EQ(quick[0].mismatch.param, flatarm::Field::none);
   EXPECT_EQ(quick[0].strategy, fc::StrategyKind::Flat);
-  EXPECT_EQ(fc::mismatch_label(quick[6].mismatch), "Ks-20%");
-  EXPECT_EQ(fc::grid({}).size(), 3u * 6u * (1 + 5 * 4));
+  EXPECT_EQ(fc::mismatch_label(quick[7].mismatch), "Ks-20%");
+  EXPECT_EQ(fc::grid({}).size(), 3u * 7u * (1 + 5 * 4));
   const auto p = fc::plant_for(flatarm::Parameters<double>::table1(), {flatarm::Field::Ks, -0.2});
   EXPECT_NEAR(p.Ks, 1.61 * 0.8, 1e-15);
 }

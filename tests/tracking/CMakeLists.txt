@@ -5,15 +5,22 @@ add_executable(tracking_grid tracking_grid.cpp)
 
 add_executable(test_tracker test_tracker.cpp)
 target_link_libraries(test_tracker PRIVATE flatarm_test_support flatarm_alloc_counter)
-gtest_discover_tests(test_tracker PROPERTIES LABELS "core;tracking")
+gtest_discover_tests(test_tracker PROPERTIES LABELS core)
 
 # The real-time contract: the tracker builds and runs without exceptions and RTTI.
 add_executable(rt_tracker rt_tracker.cpp)
 target_link_libraries(rt_tracker PRIVATE flatarm::flatarm flatarm_warnings)
 target_compile_options(rt_tracker PRIVATE -fno-exceptions -fno-rtti)
 add_test(NAME tracking.no_exceptions_no_rtti COMMAND rt_tracker)
-set_tests_properties(tracking.no_exceptions_no_rtti PROPERTIES LABELS "core;tracking")
+set_tests_properties(tracking.no_exceptions_no_rtti PROPERTIES LABELS core)
 
 add_executable(test_tracking_loop test_tracking_loop.cpp)
 target_link_libraries(test_tracking_loop PRIVATE flatarm::sim flatarm_test_support)
-gtest_discover_tests(test_tracking_loop PROPERTIES LABELS "sim;tracking" TIMEOUT 120)
+gtest_discover_tests(test_tracking_loop PROPERTIES LABELS sim TIMEOUT 120)
+
+if(TARGET flatarm_cli_lib)
+  add_executable(test_tracking_cli test_tracking_cli.cpp)
+  target_include_directories(test_tracking_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+  target_link_libraries(test_tracking_cli PRIVATE flatarm_cli_lib flatarm_test_support)
+  gtest_discover_tests(test_tracking_cli PROPERTIES LABELS cli)
+endif()
