@@ -22,9 +22,14 @@ target_compile_options(fw_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wpeda
                                           $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 target_compile_definitions(fw_flags INTERFACE EIGEN_NO_MALLOC)
 target_include_directories(fw_flags INTERFACE ${FLATARM_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
+# The tracker's matrices are Eigen's (header-only, fixed size, no heap): the host's headers,
+# also for the cross build.
+find_path(FW_EIGEN_INCLUDE Eigen/Core PATHS /usr/include/eigen3 /usr/local/include/eigen3
+          PATH_SUFFIXES eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+target_include_directories(fw_flags SYSTEM INTERFACE ${FW_EIGEN_INCLUDE})
 
 # The C API and the computation, identical sources for target and host.
-add_library(fw_move STATIC ${FLATARM_ROOT}/src/capi/flatarm_c.cpp move.c)
+add_library(fw_move STATIC ${FLATARM_ROOT}/src/capi/flatarm_c.cpp ${FLATARM_ROOT}/src/capi/tracker_c.cpp move.c)
 target_link_libraries(fw_move PUBLIC fw_flags m)
 # Print every one of the 1001 samples instead of a handful (to locate a mismatch).
 option(FIRMWARE_PRINT_ALL "Print every sample" OFF)

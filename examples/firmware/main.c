@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cortex_m4.h"
+#include "flatarm/c/tracker.h"
 #include "move.h"
 #include "semihosting.h"
 
@@ -79,6 +80,39 @@ static uint32_t ticks_empty(void) {
   return start - SYST_CVR;
 }
 
+/* Generator + controller per cycle: the hold sample and the tracker's voltage from two encoder
+ * angles (synthetic: a motor 2 counts behind a straight line, a constant deflection). */
+static flatarm_tracker_f tracker;
+
+static uint32_t ticks_track(void) {
+  const flatarm_generator_f* gen = move_generator();
+  flatarm_tracker_output_f u;
+  uint32_t k = 0;
+  const uint32_t start = SYST_CVR;
+  for (uint32_t i = 0; i < BENCH_SAMPLES; ++i) {
+    const float t = (float)k * 1e-3f;
+    flatarm_track_f(&tracker, gen, t, t * 0.06f - 3.0e-3f, -8.8e-3f, &u);
+    sink = u.voltage;
+    if (++k == MOVE_CYCLES) {
+      k = 0;
+      flatarm_tracker_reset_f(&tracker);
+    }
+  }
+  return start - SYST_CVR;
+}
+
+/* The same loop without the cycle's work. */
+static uint32_t ticks_track_empty(void) {
+  uint32_t k = 0;
+  const uint32_t start = SYST_CVR;
+  for (uint32_t i = 0; i < BENCH_SAMPLES; ++i) {
+    const float t = (float)k * 1e-3f;
+    sink = t * 0.06f - 3.0e-3f;
+    if (++k == MOVE_CYCLES) k = 0;
+  }
+  return start - SYST_CVR;
+}
+
 static void print_count(const char* name, uint32_t value) {
   char line[64] = "icount ";
   char* o = line + strlen(line);
@@ -113,5 +147,11 @@ int main(void) {
   print_count("samples", BENCH_SAMPLES);
   print_count("sample_loop_ticks", ticks_samples());
   print_count("empty_loop_ticks", ticks_empty());
+  if (flatarm_tracker_init_f(&tracker, move_generator(), NULL) != FLATARM_TRACKER_OK) {
+    print("tracker init failed\n");
+    return 20;
+  }
+  print_count("track_loop_ticks", ticks_track());
+  print_count("track_empty_loop_ticks", ticks_track_empty());
   return 0;
 }

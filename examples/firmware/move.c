@@ -3,6 +3,8 @@
  * the comparison with the host is exact. */
 #include "move.h"
 
+#include "flatarm/c/tracker.h"
+
 #include <string.h>
 
 static flatarm_generator_f generator;
@@ -52,8 +54,13 @@ static int printed(uint32_t k) {
 }
 
 void move_cycle(uint32_t k, move_print_fn print) {
-  flatarm_values_f s;
+  flatarm_values_f s, hold;
   const flatarm_phase phase = flatarm_sample_f(&generator, (float)k * 1e-3f, &s);
+  /* What the amplifier holds over [t_k, t_k + 1 ms): the feed-forward at the period's midpoint
+   * (at t_k the first period would get none of the Coulomb term, which switches on just after
+   * t1). Its voltage is checked too; its states are the generator's at another t. */
+  flatarm_sample_hold_f(&generator, (float)k * 1e-3f, 1e-3f, &hold);
+  fold(bits(hold.voltage));
   const float values[] = {s.t,          s.y[0],       s.y[1],      s.y[2],    s.y[3],
                           s.y[4],       s.theta,      s.theta_dot, s.alpha,   s.alpha_dot,
                           s.theta_ddot, s.alpha_ddot, s.torque,    s.current, s.voltage};

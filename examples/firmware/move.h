@@ -20,8 +20,8 @@ flatarm_result move_plan(void);
 /* The generator planned by move_plan (for the instruction-count loop). */
 const flatarm_generator_f* move_generator(void);
 
-/* Control cycle k: samples t = k * 1e-3f, folds every value into the checksum and prints a
- * handful of cycles as the hex bits of each float. */
+/* Control cycle k: samples t = k * 1e-3f and the voltage to hold over [k, k + 1) ms, folds every value into
+ * the checksum and prints a handful of cycles as the hex bits of each float. */
 void move_cycle(uint32_t k, move_print_fn print);
 
 /* Prints the checksum line over every cycle run so far. */
