@@ -58,6 +58,9 @@ struct TrackerDesign {
   Scalar motor_noise{Scalar(1e-4)};     ///< unmodelled motor torque [N m sqrt(s)]
   Scalar link_noise{Scalar(1e-4)};      ///< unmodelled link torque [N m sqrt(s)]
   Scalar vmax{Scalar(15)};              ///< amplifier voltage limit [V]
+  /// Innovations below this fraction of a count are ignored (0.5: a prediction that rounds to
+  /// the count read learns nothing from it). Unused with counts_per_rev = 0.
+  Scalar deadzone{Scalar(0.5)};
 };
 
 /// The gains the controller runs with: designed by design_tracker(), or set by hand.
@@ -77,7 +80,7 @@ struct TrackerGains {
   Scalar kd{};                       ///< V per N m of d (the disturbance cancellation)
   Scalar period{Scalar(1e-3)};       ///< T [s]
   Scalar vmax{Scalar(15)};           ///< |V| limit [V]
-  Scalar deadzone{};                 ///< half an encoder count [rad]: innovations inside it carry no news
+  Scalar deadzone{};                 ///< [rad]: the part of an innovation inside it is ignored
   // For documentation and tests: the model in flat coordinates and the flat-state gains.
   Mat<1, 4> a{Mat<1, 4>::Zero()};   ///< e'''' = a . z~ + b dV
   Scalar b{};                       ///< [rad/(s^4 V)]
@@ -154,8 +157,8 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
   using V5 = Eigen::Matrix<Scalar, 5, 1>;
   bool ok = detail::finite_positive(d.rate) && detail::finite_positive(d.disturbance_noise) &&
             detail::finite_positive(d.motor_noise) && detail::finite_positive(d.link_noise) &&
-            detail::finite_positive(d.vmax) && std::isfinite(d.counts_per_rev) &&
-            d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin);
+            detail::finite_positive(d.vmax) && std::isfinite(d.deadzone) && d.deadzone >= Scalar(0) &&
+            std::isfinite(d.counts_per_rev) && d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin);
   for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
   if (!ok) return TrackerResult::InvalidDesign;
   if constexpr (!std::is_same_v<Scalar, double>) {
@@ -169,6 +172,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     dd.motor_noise = double(d.motor_noise);
     dd.link_noise = double(d.link_noise);
     dd.vmax = double(d.vmax);
+    dd.deadzone = double(d.deadzone);
     TrackerGains<double> gd;
     const TrackerResult r = design_tracker(detail::cast_model<double>(md), dd, double(y_lin), gd);
     if (r != TrackerResult::Ok) return r;
@@ -267,7 +271,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.L = L;
     g.period = T;
     g.vmax = d.vmax;
-    g.deadzone = d.counts_per_rev > Scalar(0) ? Scalar(0.5) * q : Scalar(0);
+    g.deadzone = d.counts_per_rev > Scalar(0) ? d.deadzone * q : Scalar(0);
     out = g;
     return TrackerResult::Ok;
   }

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
                                                              : p,
                                        nullptr);
   if (const char* p = std::getenv("DNOISE")) su.design.disturbance_noise = std::atof(p);
+  if (const char* p = std::getenv("DZ")) su.design.deadzone = std::atof(p);
   if (const char* p = std::getenv("DCOUNTS")) su.design.counts_per_rev = std::atof(p);
   if (const char* p = std::getenv("MNOISE")) su.design.motor_noise = std::atof(p);
   if (const char* p = std::getenv("LNOISE")) su.design.link_noise = std::atof(p);
