@@ -16,3 +16,5 @@
 #include "flatarm/replan.hpp"
 #include "flatarm/sequence.hpp"
 #include "flatarm/batch.hpp"
+#include "flatarm/hold.hpp"
+#include "flatarm/tracker.hpp"
