@@ -30,3 +30,13 @@ if(TARGET flatarm_c)
   target_link_libraries(test_tracker_capi PRIVATE flatarm::c flatarm_test_support)
   gtest_discover_tests(test_tracker_capi PROPERTIES LABELS capi)
 endif()
+
+if(TARGET flatarm_c)
+  enable_language(C)
+  add_executable(c_tracker c_tracker.c)
+  target_link_libraries(c_tracker PRIVATE flatarm::c flatarm_warnings m)
+  set_target_properties(c_tracker PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                             LINKER_LANGUAGE CXX)
+  add_test(NAME tracking.c_program COMMAND c_tracker)
+  set_tests_properties(tracking.c_program PROPERTIES LABELS capi)
+endif()
