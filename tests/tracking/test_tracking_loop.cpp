@@ -105,6 +105,7 @@ TEST(SampledLoop, MismatchGridMeetsTheTargets) {
       ASSERT_TRUE(r.ok) << what << ": " << r.error;
       EXPECT_LE(r.peak_voltage, 15.0) << what;
       EXPECT_LT(r.residual, 1e-2) << what;
+      EXPECT_EQ(r.moving_late, 0) << what;  // the motor stays stuck over the last second: no hunting
       EXPECT_LT(r.offset, 3e-2) << what;
       if (c.f == Field::none || c.f == Field::fc || c.f == Field::b) { EXPECT_LE(r.offset, 2e-3) << what; }
       if (c.f == Field::fc && c.level == -0.1 && std::string(mv.name) == "paper") {

@@ -38,6 +38,7 @@ struct TrackResult {
   double offset{0};          ///< |mean(y) - y2| over the last 0.5 s
   double residual{0};        ///< half peak-to-peak of y over the last 0.5 s
   double peak_voltage{0};    ///< max |V| over the periods
+  int moving_late{0};        ///< output samples in the last 1 s with the motor not stuck (hunting)
   std::vector<double> t, y, y_ref, v;
 };
 
@@ -105,6 +106,7 @@ inline TrackResult run_tracking(const TrackMove& mv, const Parameters<double>& p
     res.v.push_back(s.input);
     res.max_error = std::max(res.max_error, err);
     if (s.t <= mv.duration) res.max_move_error = std::max(res.max_move_error, err);
+    if (s.t >= t_end - 1.0 - 1e-9 && s.mode != sim::FrictionMode::Stuck) ++res.moving_late;
     if (s.t >= t_end - 0.5 - 1e-9) { lo = std::min(lo, y), hi = std::max(hi, y), sum += y, ++n; }
   }
   for (double v : volts) res.peak_voltage = std::max(res.peak_voltage, std::fabs(v));
