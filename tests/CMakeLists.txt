@@ -46,4 +46,5 @@ endif()
 if(FLATARM_BUILD_SIM)
   add_subdirectory(compare)  # the library; `flatarm compare` too when the CLI is built
   add_subdirectory(identify) # the estimator; `flatarm identify` too when the CLI is built
+  add_subdirectory(tracking) # the tracking controller, its sampled loop, C API and CLI
 endif()

@@ -20,3 +20,5 @@
 #include "flatarm/sequence.hpp"
 #include "flatarm/sign_changes.hpp"
 #include "flatarm/batch.hpp"
+#include "flatarm/hold.hpp"
+#include "flatarm/tracker.hpp"

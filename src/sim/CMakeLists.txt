@@ -12,7 +12,8 @@ add_library(flatarm_sim STATIC
   simulate.cpp
   chain_dynamics.cpp
   chain_model.cpp
-  chain_plant.cpp)
+  chain_plant.cpp
+  sampled.cpp)
 add_library(flatarm::sim ALIAS flatarm_sim)
 set_target_properties(flatarm_sim PROPERTIES EXPORT_NAME sim)
 # SUNDIALS stays private, but a static library passes it on to the link: the installed package
