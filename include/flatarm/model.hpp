@@ -60,7 +60,8 @@ struct Model {
     const Scalar A = std::fabs(out.alpha_per_sin), G = std::fabs(out.mgh) + out.JL;
     const Scalar rate = Scalar(1) + A + out.alpha_per_yddot;
     const Scalar torque = out.Jh * (Scalar(1) + A + rate) + out.b * rate + G + out.fc;
-    out.range_gain = Scalar(1) + G * out.inv_Ks + (out.amps_per_nm + out.volts_per_nm) * torque + out.k_emf * rate;
+    out.range_gain =
+        Scalar(1) + G * out.inv_Ks + (out.amps_per_nm + out.volts_per_nm) * torque + out.k_emf * rate;
     return out;
   }
 

@@ -39,12 +39,11 @@ struct is_trajectory<
                                                               std::declval<typename T::Flat&>())),
                    decltype(std::declval<const T&>().t_start()), decltype(std::declval<const T&>().t_end()),
                    decltype(std::declval<const T&>().breakpoints(std::declval<typename T::Scalar*>(), 0))>>
-    : std::bool_constant<
-          std::is_same_v<decltype(std::declval<const T&>().evaluate(std::declval<typename T::Scalar>(),
-                                                                    std::declval<typename T::Flat&>())),
-                         Phase> &&
-          noexcept(std::declval<const T&>().evaluate(std::declval<typename T::Scalar>(),
-                                                     std::declval<typename T::Flat&>()))> {};
+    : std::bool_constant<std::is_same_v<
+          decltype(std::declval<const T&>().evaluate(std::declval<typename T::Scalar>(),
+                                                     std::declval<typename T::Flat&>())),
+          Phase>&& noexcept(std::declval<const T&>().evaluate(std::declval<typename T::Scalar>(),
+                                                              std::declval<typename T::Flat&>()))> {};
 }  // namespace detail
 
 template <class T>

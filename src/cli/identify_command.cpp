@@ -54,7 +54,8 @@ int run_experiment(const IdentifyCommand& cmd, const ParameterSet<double>& ps, s
     return fail(err, "--rate: '" + cmd.rate + "' is not a finite number");
   std::vector<double> t, v;
   std::string error;
-  if (!identify::design_experiment(ps.arm, ps.amplifier.vmax, duration, rate, t, v, error)) return fail(err, error);
+  if (!identify::design_experiment(ps.arm, ps.amplifier.vmax, duration, rate, t, v, error))
+    return fail(err, error);
   Output sink(out);
   if (!sink.open_file(cmd.output, "--output", error)) return fail(err, error);
   const bool wrote = write_rows(
@@ -67,7 +68,8 @@ int run_experiment(const IdentifyCommand& cmd, const ParameterSet<double>& ps, s
       1);
   if (!wrote || !sink.commit(error)) return fail(err, error.empty() ? std::string("write failed") : error);
   err << "flatarm identify: experiment of " << g(duration) << " s at " << g(rate) << " Hz (" << t.size()
-      << " samples), |V| <= " << g(ps.amplifier.vmax) << " V; apply each voltage until the next sample and record "
+      << " samples), |V| <= " << g(ps.amplifier.vmax)
+      << " V; apply each voltage until the next sample and record "
       << "t,voltage,theta,alpha\n";
   return kExitOk;
 }
@@ -178,7 +180,8 @@ int run_identify(const IdentifyCommand& cmd, const ParameterSet<double>& ps, std
       << " left out: the motor at rest or reversing within the window (static friction unknown)\n";
   for (std::size_t k = 0; k < identify::kEstimated.size(); ++k)
     err << pre << field_name(identify::kEstimated[k]) << " = " << g(est.value[k], 6) << " +- "
-        << g(est.std_error[k], 2) << " (nominal " << g(field_value(ps.arm, identify::kEstimated[k]), 6) << ")\n";
+        << g(est.std_error[k], 2) << " (nominal " << g(field_value(ps.arm, identify::kEstimated[k]), 6)
+        << ")\n";
   err << pre << "equation residuals RMS: motor " << g(f.motor_rms, 3) << " N m (of " << g(f.motor_scale, 3)
       << " N m driving torque), link " << g(f.link_rms, 3) << " N m (of " << g(f.link_scale, 3)
       << " N m spring torque); condition numbers " << g(f.condition, 3) << " (motor), "

@@ -204,8 +204,8 @@ std::string check_robot(const Robot& robot, bool as_float) {
     for (const Field f : chain::kDriveFields) {
       const double v = value_ref(copy, f);
       const Result e = as_float
-                               ? check_value(kFields[static_cast<std::size_t>(f)].rule, static_cast<float>(v))
-                               : check_value(kFields[static_cast<std::size_t>(f)].rule, v);
+                           ? check_value(kFields[static_cast<std::size_t>(f)].rule, static_cast<float>(v))
+                           : check_value(kFields[static_cast<std::size_t>(f)].rule, v);
       if (e != Result::Ok)
         return "joint '" + j.name + "': " + field_name(f) + " " + rule_text(e) + " (got " + number_text(v) +
                ")" + (as_float ? " when rounded to float" : "");

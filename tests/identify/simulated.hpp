@@ -22,7 +22,8 @@ inline Recording simulated_recording(const Parameters<double>& nominal, const Pa
                                      double duration, double rate = 1000, double step = kCount) {
   Recording r;
   std::string error;
-  if (!design_experiment(nominal, kVmax, duration, rate, r.t, r.voltage, error)) throw std::runtime_error(error);
+  if (!design_experiment(nominal, kVmax, duration, rate, r.t, r.voltage, error))
+    throw std::runtime_error(error);
   sim::Options opt;
   opt.output_times = r.t;
   opt.rtol = 1e-9;

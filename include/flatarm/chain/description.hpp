@@ -97,7 +97,8 @@ ChainDescription<To, N> cast(const ChainDescription<From, N>& d) noexcept {
 /// equation (q = 0 hangs down with the paper's g < 0). The inertia about the centre of mass is
 /// JL - m h^2 (JL is about the axis); it must not be negative.
 template <class Scalar>
-ChainDescription<Scalar, 1> single_link(const Parameters<Scalar>& p, const Amplifier<Scalar>& a = {}) noexcept {
+ChainDescription<Scalar, 1> single_link(const Parameters<Scalar>& p,
+                                        const Amplifier<Scalar>& a = {}) noexcept {
   ChainDescription<Scalar, 1> d{};
   d.links[0].mass = p.m;
   d.links[0].com = Vec3<Scalar>(p.h, Scalar(0), Scalar(0));

@@ -47,7 +47,7 @@ struct ChainStatus {
   Result result{Result::Ok};
   int joint{-1};             ///< 0-based joint index in chain order, -1 when no joint is at fault
   Field field{Field::none};  ///< a drive or amplifier key (Ks, ..., imax), when that is the cause
-  const char* what{""};  ///< otherwise the geometric or inertial quantity at fault (static text)
+  const char* what{""};      ///< otherwise the geometric or inertial quantity at fault (static text)
   constexpr bool ok() const noexcept { return result == Result::Ok; }
 };
 
@@ -55,7 +55,9 @@ struct ChainStatus {
 /// finite inertia, finite gravity, and each drive key by the single link's rules.
 template <class Scalar, int N>
 ChainStatus validate(const ChainDescription<Scalar, N>& d) noexcept {
-  auto bad = [](int j, const char* what) { return ChainStatus{Result::InvalidDescription, j, Field::none, what}; };
+  auto bad = [](int j, const char* what) {
+    return ChainStatus{Result::InvalidDescription, j, Field::none, what};
+  };
   for (int j = 0; j < N; ++j) {
     const JointFrame<Scalar>& f = d.joints[j];
     if (!f.origin_R.allFinite() || !f.origin_p.allFinite()) return bad(j, "joint origin is not finite");
@@ -68,7 +70,8 @@ ChainStatus validate(const ChainDescription<Scalar, N>& d) noexcept {
     JointDrive<Scalar> drive = d.drives[j];
     JointAmplifier<Scalar> amp = d.amplifiers[j];
     for (const Field field : kDriveFields) {
-      const Result e = check_value(kFields[static_cast<std::size_t>(field)].rule, *drive_field(drive, amp, field));
+      const Result e =
+          check_value(kFields[static_cast<std::size_t>(field)].rule, *drive_field(drive, amp, field));
       if (e != Result::Ok) return ChainStatus{e, j, field, "drive"};
     }
   }
