@@ -12,6 +12,7 @@
 #include "csv.hpp"
 #include "number.hpp"
 #include "output_file.hpp"
+#include "text_file.hpp"
 
 namespace flatarm::cli {
 
@@ -105,7 +106,7 @@ bool load_toml_file(const std::string& path, ParameterSet<double>& p, std::strin
 
 bool apply_set(std::string_view assignment, ParameterSet<double>& p, std::string& error) {
   const auto eq = assignment.find('=');
-  const std::string shown(assignment);
+  const std::string shown = shown_text(assignment);  // capped and escaped: argv can be huge
   if (eq == std::string_view::npos) {
     error = "--set '" + shown + "': expected KEY=VALUE";
     return false;
@@ -114,12 +115,12 @@ bool apply_set(std::string_view assignment, ParameterSet<double>& p, std::string
   const Field field = field_from_name(key);
   if (field == Field::none) {
     error =
-        "--set '" + shown + "': unknown parameter '" + std::string(key) + "' (known: " + known_keys() + ")";
+        "--set '" + shown + "': unknown parameter '" + shown_text(key) + "' (known: " + known_keys() + ")";
     return false;
   }
   double value = 0;
   if (!parse_finite(assignment.substr(eq + 1), value)) {
-    error = "--set '" + shown + "': '" + std::string(assignment.substr(eq + 1)) + "' " +
+    error = "--set '" + shown + "': '" + shown_text(assignment.substr(eq + 1)) + "' " +
             number_problem(assignment.substr(eq + 1));
     return false;
   }

@@ -244,6 +244,11 @@ const std::vector<Case>& cases() {
        plan({"--waypoints", "w.txt"}),
        "\\xFF\\xFF... (100000 bytes)",
        {{"w.txt", kHugeBinaryLine}}},
+      {"set_huge_value_echo_capped",
+       Needs::Plan,
+       plan({"--set", "Ks=" + std::string(100000, 'x')}),
+       "xxx... (100003 bytes)",
+       {}},
       {"waypoints_bom_then_garbage",
        Needs::Plan,
        plan({"--waypoints", "w.txt"}),
@@ -360,6 +365,8 @@ TEST_P(BadInput, ExitTwoMessageNoOutputNoFile) {
   EXPECT_TRUE(r.out.empty()) << "stdout has " << r.out.size() << " bytes: " << r.out.substr(0, 200);
   EXPECT_NE(lower(r.err).find(lower(c.expect)), std::string::npos)
       << "stderr does not name '" << c.expect << "': " << r.err;
+  // A message echoes at most a capped piece of what it quotes (a hostile argument or line).
+  EXPECT_LT(r.err.size(), 2000u) << "stderr is " << r.err.size() << " bytes";
   EXPECT_EQ(snapshot(dir), before) << "the working directory changed (a file was created or modified)";
   fs::remove_all(dir);
 }
