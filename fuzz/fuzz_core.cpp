@@ -83,14 +83,20 @@ void fuzz_generator(Bytes& in) {
   const Gen before = gen;
   const flatarm::Status st = gen.plan(p, from, to, t1, t2);
 
-  // The documented order: parameters, then times, then the interval, then the boundaries.
+  // The documented order: parameters, then the model's derived constants (Model::make), then
+  // times, then the interval, then the boundaries.
   const flatarm::Status check = flatarm::validate(p);
+  flatarm::Model<S> md{};
+  const flatarm::Status model_check = check.ok() ? flatarm::Model<S>::make(p, md) : check;
   bool finite_from = true;
   for (std::size_t r = 0; r < from.size(); ++r)
     finite_from = finite_from && std::isfinite(from[r]) && std::isfinite(to[r]);
   if (!check.ok()) {
     if (st.result != check.result || st.field != check.field)
       fail("invalid parameters not reported as InvalidParameter naming the first bad field");
+  } else if (!model_check.ok()) {
+    if (st != model_check || !flatarm::is_range_error(st.result))
+      fail("a derived model constant out of range not reported as its range result");
   } else if (!std::isfinite(t1) || !std::isfinite(t2)) {
     if (st.result != Result::NonFiniteTime) fail("non-finite time not reported as NonFiniteTime");
   } else if (!(t2 > t1)) {

@@ -170,10 +170,10 @@ inline void sincos_block(const Eigen::Array<Scalar, B, 1>& y, Eigen::Array<Scala
 #if defined(FLATARM_BATCH_AVX2)
 namespace simd {
 
-typedef double v4d __attribute__((vector_size(32)));
-typedef float v8f __attribute__((vector_size(32)));
-typedef double v8d __attribute__((vector_size(64)));
-typedef float v16f __attribute__((vector_size(64)));
+using v4d = double __attribute__((vector_size(32)));
+using v8f = float __attribute__((vector_size(32)));
+using v8d = double __attribute__((vector_size(64)));
+using v16f = float __attribute__((vector_size(64)));
 
 /// The vector sets the CPU has, best first.
 enum class Isa { none, avx2, avx512 };
@@ -188,8 +188,8 @@ inline Isa available() noexcept {
 
 // x was just stored by Eigen's 128-bit code: loaded in the same 128-bit pieces, the loads take
 // the stores' data directly (one wide load over several narrower stores waits for them).
-typedef double v2d __attribute__((vector_size(16)));
-typedef float v4f __attribute__((vector_size(16)));
+using v2d = double __attribute__((vector_size(16)));
+using v4f = float __attribute__((vector_size(16)));
 template <class P>
 inline P piece(const void* p) noexcept {
   P v;
@@ -310,10 +310,10 @@ struct CoulombVec {
     out = reinterpret_cast<V>((reinterpret_cast<M>(f) & pos) | (reinterpret_cast<M>(-f) & neg));
   }
 };
-typedef long long m4ll __attribute__((vector_size(32)));
-typedef int m8i __attribute__((vector_size(32)));
-typedef long long m8ll __attribute__((vector_size(64)));
-typedef int m16i __attribute__((vector_size(64)));
+using m4ll = long long __attribute__((vector_size(32)));
+using m8i = int __attribute__((vector_size(32)));
+using m8ll = long long __attribute__((vector_size(64)));
+using m16i = int __attribute__((vector_size(64)));
 template <>
 struct Coulomb<simd::v4d> : CoulombVec<simd::v4d, m4ll> {};
 template <>

@@ -104,6 +104,7 @@ constexpr Result feedforward_range(const Model<Scalar>& md, const std::array<Sca
   Scalar Y[kJetOrder + 1]{};
   Scalar inv_Tr = Scalar(1);
   for (int r = 0; r <= kJetOrder; ++r) {
+    // cppcheck-suppress containerOutOfBounds ; sums has kJetOrder + 1 entries
     Y[r] = M * sums[r] * inv_Tr;
     inv_Tr *= inv_T;
   }
@@ -206,6 +207,8 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
  private:
   /// Storage for a polynomial, not initialised until used (the usual plan does not).
   union Scratch {
+    // = default would be deleted (a member with a non-trivial constructor).
+    // NOLINTNEXTLINE(modernize-use-equals-default)
     Scratch() noexcept {}
     Polynomial poly;
   };

@@ -189,6 +189,7 @@ inline void hermite_coefficients_both(const std::array<Scalar, N + 1>& lo,
                                       std::array<Scalar, 2 * N + 2>& c,
                                       std::array<Scalar, 2 * N + 2>& e) noexcept {
   // Lane 0 solves for c, lane 1 for e (a GCC/Clang vector: one SSE register for double).
+  // NOLINTNEXTLINE(modernize-use-using): a dependent vector type
   typedef Scalar Pair __attribute__((vector_size(2 * sizeof(Scalar))));
   constexpr const PlanConstants<Scalar, N>& pc = kPlanConstants<Scalar, N>;
   Pair low[N + 1];
@@ -231,8 +232,10 @@ inline bool products_stay_finite(const std::array<Scalar, 2 * N + 2>& c,
   // The sum bounds every term, and is NaN or inf when one of them is.
 #if FLATARM_PLAN_SIMD
   // Two coefficients per vector (2N + 2 is even); |v| by clearing the sign bits.
+  // NOLINTNEXTLINE(modernize-use-using): a dependent vector type
   typedef Scalar Pair __attribute__((vector_size(2 * sizeof(Scalar))));
   using Bits = typename std::conditional<sizeof(Scalar) == 8, std::int64_t, std::int32_t>::type;
+  // NOLINTNEXTLINE(modernize-use-using): a dependent vector type
   typedef Bits PairBits __attribute__((vector_size(2 * sizeof(Scalar))));
   const PairBits magnitude = PairBits{} + std::numeric_limits<Bits>::max();
   Pair acc = Pair{};

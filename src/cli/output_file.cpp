@@ -3,8 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <fcntl.h>
-#include <limits.h>
-#include <signal.h>
+#include <climits>
+#include <csignal>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -43,7 +43,7 @@ std::string real_path(const std::string& path) {
   char* r = ::realpath(path.c_str(), nullptr);
   if (r == nullptr) return {};
   std::string s(r);
-  std::free(r);
+  std::free(r);  // NOLINT(cppcoreguidelines-no-malloc): realpath(3) returns malloc()ed memory
   return s;
 }
 

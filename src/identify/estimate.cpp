@@ -179,7 +179,8 @@ Solution solve_iv(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Z, const Eige
 
 }  // namespace
 
-bool estimate(const Recording& r, const Parameters<double>& p, Estimate& out, std::string& error) {
+bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& out, std::string& error) {
+  const Parameters<double>& p = nominal;
   const auto start = std::chrono::steady_clock::now();
   out = {};
   out.params = p;
@@ -348,6 +349,7 @@ bool estimate(const Recording& r, const Parameters<double>& p, Estimate& out, st
   static const char* why[6] = {
       "the spring torque Ks alpha is not separated from the motor's inertia and friction",
       "the link's acceleration is too small against the spring torque",
+      // NOLINTNEXTLINE(bugprone-suspicious-missing-comma): one message over two lines
       "gravity's torque m g h sin(y) is not separated from the spring's (the link must swing over a "
       "range of angles)",
       "the motor's acceleration is too small (the voltage must jump while the motor slides)",

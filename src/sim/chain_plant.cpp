@@ -292,6 +292,7 @@ bool Runner::decide(int j, double t, FrictionMode& out) {
   if (!(H > s_min)) return true;  // no room: stuck, the next piece decides afresh
   const double floor = 1e-13 * (std::fabs(tau0) + std::fabs(m.Ks * x[2]) + m.fc);
   double decisive = 0;
+  // A geometric scan of scales. NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter)
   for (double s = H; s >= s_min; s *= 0.25) {
     if (!ctx_.inputs_at(t + s)) return false;
     const double D = m.torque(ctx_.u[u], 0.0) - tau0 + m.Ks * (x[3] * s + 0.5 * alpha_ddot * s * s);

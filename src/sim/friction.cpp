@@ -80,6 +80,7 @@ FrictionMode decide(const Plant& plant, const PieceInput& u, double t, const Pla
   const HeldLink link(plant, x);
   const double floor = 1e-13 * (std::fabs(tau0) + std::fabs(plant.Ks * x.alpha) + plant.fc);
   double decisive = 0;
+  // A geometric scan of scales. NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter)
   for (double s = H; s >= s_min; s *= 0.25) {
     const double D = plant.torque(u(t + s), 0.0) - tau0 + plant.Ks * link.change(s);
     if (std::fabs(D) > floor) decisive = D;

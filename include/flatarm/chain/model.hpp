@@ -171,7 +171,9 @@ struct ChainModel {
       // Origin acceleration of link j in link j-1's frame, then both frames' rotations.
       VS a_origin = a;
       if (j > 0) {
+        // cppcheck-suppress containerOutOfBounds ; j < N here (a false positive for N = 1)
         add_to<Scalar, D>(a_origin, cross<Scalar, D>(dw, p[j]));
+        // cppcheck-suppress containerOutOfBounds
         add_to<Scalar, D>(a_origin, cross<Scalar, D>(w, cross<Scalar, D>(w, p[j])));
       }
       a = rotate_z_transpose<Scalar, D>(s[j], c[j], apply_transpose<Scalar, D>(C[j], a_origin));
