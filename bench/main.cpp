@@ -123,7 +123,7 @@ std::vector<Move> random_moves(int n) {
 }
 
 struct PlanResult {
-  fb::Distribution plan, build;
+  fb::Distribution plan, build, plan_new_model;
 };
 
 PlanResult plan_latency(const Sizes& z, const fb::TimeBase& tb) {
@@ -137,6 +137,16 @@ PlanResult plan_latency(const Sizes& z, const fb::TimeBase& tb) {
   r.plan = fb::latency_ns(idx, 1, tb, [&](int i) {
     const Move& m = moves[static_cast<std::size_t>(i)];
     const flatarm::Status st = gen.plan(p, m.from, m.to, 0.0, m.T);
+    fb::keep(st);
+    fb::keep(gen);
+  });
+  // Parameters that change at every plan (two sets alternating): the model is made and the
+  // parameters validated each time, where plan() with the last plan's parameters reuses it.
+  Parameters<double> q = p;
+  q.fc *= 1.01;
+  r.plan_new_model = fb::latency_ns(idx, 1, tb, [&](int i) {
+    const Move& m = moves[static_cast<std::size_t>(i)];
+    const flatarm::Status st = gen.plan((i & 1) != 0 ? q : p, m.from, m.to, 0.0, m.T);
     fb::keep(st);
     fb::keep(gen);
   });
@@ -255,6 +265,7 @@ int main(int argc, char** argv) {
   print_row("floor, float", ff);
   print_row("plan, arbitrary BCs, double", pl.plan);
   print_row("  of which polynomial build", pl.build);
+  print_row("plan, new params each, double", pl.plan_new_model);
   std::printf("\n  sample / floor (medians): double %.2f, float %.2f\n", sd.median / fd.median,
               sf.median / ff.median);
   std::printf("\n  throughput [ns/sample]          batch  per-sample loop  speed-up   (%d samples)\n",
@@ -294,6 +305,7 @@ int main(int argc, char** argv) {
     r.number("plan_p99_ns", pl.plan.p99);
     r.number("build_median_ns", pl.build.median);
     r.number("build_p99_ns", pl.build.p99);
+    r.number("plan_new_model_median_ns", pl.plan_new_model.median);
     r.number("batch_double_ns_per_sample", bd.batch_ns);
     r.number("batch_float_ns_per_sample", bf.batch_ns);
     r.number("loop_double_ns_per_sample", bd.loop_ns);

@@ -5,7 +5,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <new>
+#include <type_traits>
 
 #include "flatarm/feedforward.hpp"
 #include "flatarm/inverse.hpp"
@@ -153,29 +156,35 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
 
   /// Validates the parameters, the quantities derived from them, the boundary conditions and
   /// the times, and builds the polynomial: the one validation of a plan (the CLI and the C
-  /// API report this Status). On failure *this is unchanged.
+  /// API report this Status). Parameters bit for bit those of the last plan made from
+  /// parameters reuse its model: they were validated then, and the model is a function of
+  /// them, so replanning on the same arm costs the polynomial alone. On failure *this is
+  /// unchanged.
   Status plan(const Parameters<Scalar>& params, const Boundary& from, const Boundary& to, Scalar t1,
               Scalar t2) noexcept {
+    if constexpr (kReuse) {
+      if (reuse_.current && same_bits(params, reuse_.params)) return plan_polynomial(arm_, from, to, t1, t2);
+    }
     Model<Scalar> md{};
     const Status st = Model<Scalar>::make(params, md);
     if (!st.ok()) return st;
-    return plan(md, from, to, t1, t2);
+    const Status sp = plan_polynomial(md, from, to, t1, t2);
+    if (!sp.ok()) return sp;
+    arm_ = md;
+    if constexpr (kReuse) reuse_.params = params, reuse_.current = true;
+    return sp;
   }
 
   /// The same with a model made before (Model::make): replanning keeps the model this way.
   Status plan(const Model<Scalar>& md, const Boundary& from, const Boundary& to, Scalar t1,
               Scalar t2) noexcept {
-    // Usually a cheap bound settles the range before building, and the polynomial is built in
-    // place (build() leaves it unchanged on failure). Else it is built aside and checked
-    // exactly first. One build call either way (code size on a microcontroller).
-    const bool in_range = clearly_in_range(md, from, to, t1, t2);
-    Scratch scratch;
-    Polynomial* target = in_range ? &trajectory_ : new (&scratch.poly) Polynomial();
-    const Status st = build(md, *target, from, to, t1, t2, !in_range);
+    const Status st = plan_polynomial(md, from, to, t1, t2);
     if (!st.ok()) return st;
-    if (!in_range) trajectory_ = *target;
-    arm_ = md;
-    return {};
+    if (&md != &arm_) {
+      arm_ = md;
+      if constexpr (kReuse) reuse_.current = false;  // the model need no longer be reuse_.params
+    }
+    return st;
   }
 
   Status plan_rest_to_rest(const Parameters<Scalar>& params, Scalar y1, Scalar y2, Scalar t1,
@@ -205,6 +214,41 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
   const Model<Scalar>& model() const noexcept { return arm_; }
 
  private:
+  /// Builds the polynomial for model md (the range check needs it); trajectory_ changes only
+  /// on success. Usually a cheap bound settles the range before building, and the polynomial
+  /// is built in place (build() leaves it unchanged on failure). Else it is built aside and
+  /// checked exactly first. One build call either way (code size on a microcontroller).
+  Status plan_polynomial(const Model<Scalar>& md, const Boundary& from, const Boundary& to, Scalar t1,
+                         Scalar t2) noexcept {
+    const bool in_range = clearly_in_range(md, from, to, t1, t2);
+    Scratch scratch;
+    Polynomial* target = in_range ? &trajectory_ : new (&scratch.poly) Polynomial();
+    const Status st = build(md, *target, from, to, t1, t2, !in_range);
+    if (!st.ok()) return st;
+    if (!in_range) trajectory_ = *target;
+    return {};
+  }
+
+  /// a and b have the same bits in every field (so the same model; NaN never matches, and
+  /// params_ holds only validated values).
+  static bool same_bits(const Parameters<Scalar>& a, const Parameters<Scalar>& b) noexcept {
+    if constexpr (sizeof(Scalar) == 8 || sizeof(Scalar) == 4) {
+      using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+      Bits diff = 0;
+      auto bits = [](Scalar v) noexcept {
+        Bits u;
+        std::memcpy(&u, &v, sizeof u);
+        return u;
+      };
+#define FLATARM_FIELD_DIFF(name, def, unit, text, rule) diff |= bits(a.name) ^ bits(b.name);
+      FLATARM_PARAMETER_FIELDS(FLATARM_FIELD_DIFF)
+#undef FLATARM_FIELD_DIFF
+      return diff == 0;
+    } else {
+      return std::memcmp(&a, &b, sizeof a) == 0;  // padding may differ: then only a new model
+    }
+  }
+
   /// Storage for a polynomial, not initialised until used (the usual plan does not).
   union Scratch {
     // = default would be deleted (a member with a non-trivial constructor).
@@ -244,6 +288,16 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
     // The inverse's terms per U^2 (see detail::inverse_bound) are the model's range_gain.
     return probe == Scalar(0) && std::isfinite(md.range_gain * U * U);
   }
+
+  /// Model reuse is for hosts (where plan() is timed against a control cycle); the Cortex-M4F
+  /// build keeps the flash it would cost and makes the model at every plan (same bits).
+  static constexpr bool kReuse = Polynomial::kFastPlan;
+  struct Reuse {
+    Parameters<Scalar> params{};  ///< the parameters arm_ was made from, when current
+    bool current{false};
+  };
+  struct NoReuse {};
+  std::conditional_t<kReuse, Reuse, NoReuse> reuse_{};
 };
 
 using Generatord = Generator<double>;

@@ -51,23 +51,30 @@ enum class Result : std::uint8_t {
   OutOfMemory,      ///< an allocation failed (the compiled parts only; the core never allocates)
   Stopped,          ///< the caller's sample sink asked to stop
   // The elastic chain (chain/model.hpp).
-  InvalidDescription,  ///< a joint frame, link inertia or gravity is unusable (ChainStatus::what)
+  JointOriginNotFinite,  ///< a joint's origin (rotation or position) is not finite
+  JointAxisInvalid,      ///< a joint's axis is zero or not finite
+  LinkMassInvalid,       ///< a link's mass is not finite or < 0
+  LinkComNotFinite,      ///< a link's centre of mass is not finite
+  LinkInertiaNotFinite,  ///< a link's inertia is not finite
+  GravityNotFinite,      ///< the chain's gravity vector is not finite
 };
 
 /// The last Result (for tables and tests that walk every value).
-inline constexpr Result kLastResult = Result::InvalidDescription;
+inline constexpr Result kLastResult = Result::GravityNotFinite;
 
-/// Outcome of a call: what, the parameter field it concerns (Field::none if none) and the
-/// segment of a sequence (-1 if none). Small and trivially copyable: returned by value.
+/// Outcome of a call: what, the parameter field it concerns (Field::none if none), the
+/// segment of a sequence and the joint of a chain (-1 if none). Small and trivially copyable:
+/// returned by value. Every planner, single link or chain, returns it.
 struct Status {
   Result result{Result::Ok};
   Field field{Field::none};
   std::int16_t segment{-1};
+  std::int16_t joint{-1};  ///< 0-based, in chain order
   constexpr bool ok() const noexcept { return result == Result::Ok; }
 };
 
 constexpr bool operator==(const Status& a, const Status& b) noexcept {
-  return a.result == b.result && a.field == b.field && a.segment == b.segment;
+  return a.result == b.result && a.field == b.field && a.segment == b.segment && a.joint == b.joint;
 }
 constexpr bool operator!=(const Status& a, const Status& b) noexcept { return !(a == b); }
 
@@ -129,7 +136,12 @@ constexpr const char* describe(Result r) noexcept {
     case Result::TooManySwitches: return "too many friction mode switches";
     case Result::OutOfMemory: return "out of memory";
     case Result::Stopped: return "stopped by the sample sink";
-    case Result::InvalidDescription: return "invalid chain description";
+    case Result::JointOriginNotFinite: return "joint origin is not finite";
+    case Result::JointAxisInvalid: return "joint axis is zero or not finite";
+    case Result::LinkMassInvalid: return "link mass must be finite and >= 0";
+    case Result::LinkComNotFinite: return "link centre of mass is not finite";
+    case Result::LinkInertiaNotFinite: return "link inertia is not finite";
+    case Result::GravityNotFinite: return "gravity is not finite";
   }
   return "unknown result";
 }

@@ -147,8 +147,8 @@ bool plan_chain(const urdf::Robot& robot, const std::vector<double>& from, const
     a[j] = Scalar(from[static_cast<std::size_t>(j)]);
     b[j] = Scalar(to[static_cast<std::size_t>(j)]);
   }
-  const chain::ChainStatus st = gen.plan_rest_to_rest(chain::cast<Scalar>(urdf::description<N>(robot)), a, b,
-                                                      Scalar(times.t1), Scalar(times.t2));
+  const Status st = gen.plan_rest_to_rest(chain::cast<Scalar>(urdf::description<N>(robot)), a, b,
+                                          Scalar(times.t1), Scalar(times.t2));
   if (st.ok()) return true;
   // check_robot has validated the description, so this is the move (times, boundaries).
   error = std::string("cannot plan the move: ") + describe(st.result);

@@ -282,7 +282,7 @@ std::string short_number(double v) {
   return os.str();
 }
 
-std::string plan_error(const chain::ChainStatus& st, const urdf::Robot& robot) {
+std::string plan_error(const Status& st, const urdf::Robot& robot) {
   std::string e = std::string("cannot plan the move: ") + describe(st.result);
   if (st.joint >= 0) e += " (joint '" + robot.joints[static_cast<std::size_t>(st.joint)].name + "')";
   return e;
@@ -297,7 +297,7 @@ int run_n(const ChainSetup& s, const std::string& output, std::ostream& out, std
   std::copy_n(s.to.begin(), N, q2.begin());
   const chain::ChainDescription<double, N> desc = urdf::description<N>(s.planner);
   chain::ChainGenerator<double, N> g;
-  if (const chain::ChainStatus st = g.plan_rest_to_rest(desc, q1, q2, s.t1, s.t2); !st.ok()) {
+  if (const Status st = g.plan_rest_to_rest(desc, q1, q2, s.t1, s.t2); !st.ok()) {
     err << prefix << plan_error(st, s.planner) << "\n";
     return kExitUsage;
   }
@@ -315,8 +315,7 @@ int run_n(const ChainSetup& s, const std::string& output, std::ostream& out, std
       std::array<float, N> ff{};
       std::array<float, N> tf{};
       for (int j = 0; j < N; ++j) ff[j] = float(q1[j]), tf[j] = float(q2[j]);
-      if (const chain::ChainStatus st =
-              gf.plan_rest_to_rest(chain::cast<float>(desc), ff, tf, float(s.t1), float(s.t2));
+      if (const Status st = gf.plan_rest_to_rest(chain::cast<float>(desc), ff, tf, float(s.t1), float(s.t2));
           !st.ok()) {
         err << prefix << plan_error(st, s.planner) << " in float\n";
         return kExitUsage;

@@ -215,10 +215,10 @@ std::string check_robot(const Robot& robot, bool as_float) {
   return with_joint_count(robot.size(), [&](auto n) -> std::string {
     constexpr int N = decltype(n)::value;
     const chain::ChainDescription<double, N> d = description<N>(robot);
-    const chain::ChainStatus st = as_float ? chain::validate(chain::cast<float>(d)) : chain::validate(d);
+    const Status st = as_float ? chain::validate(chain::cast<float>(d)) : chain::validate(d);
     if (st.ok()) return {};
-    if (st.joint < 0) return std::string(st.what) + (as_float ? " in float" : "");
-    return "joint '" + robot.joints[static_cast<std::size_t>(st.joint)].name + "': " + st.what +
+    if (st.joint < 0) return std::string(describe(st.result)) + (as_float ? " in float" : "");
+    return "joint '" + robot.joints[static_cast<std::size_t>(st.joint)].name + "': " + describe(st.result) +
            (as_float ? " in float" : "");
   });
 }

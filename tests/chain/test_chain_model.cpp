@@ -226,7 +226,7 @@ TYPED_TEST(ChainSingleLink, InvalidDescriptionNamesJointAndKeyAndLeavesThePlanUn
   ASSERT_TRUE(gen.plan_rest_to_rest(good, {S(0), S(0)}, {S(1), S(1)}, S(0), S(1)).ok());
   auto d = good;
   d.drives[1].Ks = S(0);
-  chain::ChainStatus st = gen.plan_rest_to_rest(d, {S(0), S(0)}, {S(2), S(2)}, S(0), S(3));
+  Status st = gen.plan_rest_to_rest(d, {S(0), S(0)}, {S(2), S(2)}, S(0), S(3));
   EXPECT_EQ(st.result, Result::ParameterNotPositive);
   EXPECT_EQ(st.joint, 1);
   EXPECT_EQ(st.field, Field::Ks);
@@ -238,7 +238,7 @@ TYPED_TEST(ChainSingleLink, InvalidDescriptionNamesJointAndKeyAndLeavesThePlanUn
   d = good;
   d.joints[1].axis.setZero();
   st = gen.plan_rest_to_rest(d, {S(0), S(0)}, {S(2), S(2)}, S(0), S(3));
-  EXPECT_EQ(st.result, Result::InvalidDescription);
+  EXPECT_EQ(st.result, Result::JointAxisInvalid);
   EXPECT_EQ(st.joint, 1);
   d = good;
   d.links[0].mass = S(-1);

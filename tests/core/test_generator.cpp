@@ -81,6 +81,65 @@ TYPED_TEST(GeneratorTest, InvalidParametersAreNamedAndLeaveThePlanUnchanged) {
   EXPECT_TRUE(gen.plan_rest_to_rest(p, S(0), S(1), S(0), S(2)).ok());
 }
 
+// The model of the last plan made from parameters is reused when the parameters are the same
+// bits; any other parameters, or a plan from a model in between, make the model anew. The
+// model after each plan must equal Model::make of that plan's parameters, field by field.
+TYPED_TEST(GeneratorTest, ModelIsReusedOnlyForTheSameParameters) {
+  using S = TypeParam;
+  auto same_model = [](const Model<S>& a, const Model<S>& b) {
+    return a.mgh == b.mgh && a.Ks == b.Ks && a.inv_Ks == b.inv_Ks && a.JL == b.JL && a.Jh == b.Jh &&
+           a.b == b.b && a.fc == b.fc && a.k_emf == b.k_emf && a.amps_per_nm == b.amps_per_nm &&
+           a.Rm == b.Rm && a.alpha_per_sin == b.alpha_per_sin && a.alpha_per_yddot == b.alpha_per_yddot &&
+           a.volts_per_nm == b.volts_per_nm && a.range_gain == b.range_gain;
+  };
+  auto made = [](const Parameters<S>& p) {
+    Model<S> m{};
+    EXPECT_TRUE(Model<S>::make(p, m).ok());
+    return m;
+  };
+  Generator<S> gen;
+  const Parameters<S> p1 = Parameters<S>::table1();
+  Parameters<S> p2 = p1;
+  p2.fc = S(1.5);
+  ASSERT_TRUE(gen.plan_rest_to_rest(p1, S(0), S(0.06), S(0), S(1)).ok());
+  EXPECT_TRUE(same_model(gen.model(), made(p1)));
+  ASSERT_TRUE(gen.plan_rest_to_rest(p2, S(0), S(0.06), S(0), S(1)).ok());
+  EXPECT_TRUE(same_model(gen.model(), made(p2)));
+  EXPECT_EQ(gen.model().fc, S(1.5));
+  // Same bits again: reused, and the plan is the one a fresh generator makes.
+  ASSERT_TRUE(gen.plan_rest_to_rest(p2, S(0), S(0.5), S(0), S(2)).ok());
+  Generator<S> fresh;
+  ASSERT_TRUE(fresh.plan_rest_to_rest(p2, S(0), S(0.5), S(0), S(2)).ok());
+  EXPECT_TRUE(same_model(gen.model(), fresh.model()));
+  Sample<S> a{}, b{};
+  for (int k = 0; k <= 20; ++k) {
+    gen.sample(S(k) / S(10), a);
+    fresh.sample(S(k) / S(10), b);
+    EXPECT_EQ(a.x.voltage, b.x.voltage) << k;
+  }
+  // -0 and +0 are different bits: a new model (b = -0 is valid), still equal to make's.
+  Parameters<S> p3 = p2;
+  p3.b = S(0);
+  ASSERT_TRUE(gen.plan_rest_to_rest(p3, S(0), S(0.06), S(0), S(1)).ok());
+  p3.b = -S(0);
+  ASSERT_TRUE(gen.plan_rest_to_rest(p3, S(0), S(0.06), S(0), S(1)).ok());
+  EXPECT_TRUE(same_model(gen.model(), made(p3)));
+  EXPECT_TRUE(std::signbit(gen.model().b));
+  // A plan from another model in between: the parameters of before no longer describe it.
+  ASSERT_TRUE(gen.plan(made(p1), at_rest<S, 4>(S(0)), at_rest<S, 4>(S(0.06)), S(0), S(1)).ok());
+  EXPECT_TRUE(same_model(gen.model(), made(p1)));
+  ASSERT_TRUE(gen.plan_rest_to_rest(p3, S(0), S(0.06), S(0), S(1)).ok());
+  EXPECT_TRUE(same_model(gen.model(), made(p3)));
+  // A failed plan (bad times) with new parameters leaves model and reuse as they were.
+  EXPECT_FALSE(gen.plan_rest_to_rest(p1, S(0), S(0.06), S(1), S(1)).ok());
+  EXPECT_TRUE(same_model(gen.model(), made(p3)));
+  // Invalid parameters are refused even right after a plan with valid ones.
+  Parameters<S> bad = p3;
+  bad.Ks = std::numeric_limits<S>::quiet_NaN();
+  EXPECT_EQ(gen.plan_rest_to_rest(bad, S(0), S(0.06), S(0), S(1)).result, Result::ParameterNotFinite);
+  EXPECT_TRUE(same_model(gen.model(), made(p3)));
+}
+
 TEST(Parameters, NamesRoundTrip) {
   for (const auto& f : kFields) EXPECT_EQ(field_from_name(f.name), f.field);
   EXPECT_EQ(field_from_name("mass"), Field::none);

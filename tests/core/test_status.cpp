@@ -33,9 +33,9 @@ TEST(Status, EveryResultIsDescribedOnceAndStatusStaysSmall) {
   EXPECT_STREQ(describe(Result::ParameterNotEfficiency), describe(Rule::Efficiency));
   EXPECT_STREQ(describe(Result::ParameterNotFinite), describe(Rule::Finite));
   static_assert(std::is_trivially_copyable_v<Status>);
-  static_assert(sizeof(Status) <= 4);
+  static_assert(sizeof(Status) <= 8);  // returned in a register pair on 64-bit hosts
   constexpr Status def{};
-  static_assert(def.ok() && def.field == Field::none && def.segment == -1);
+  static_assert(def.ok() && def.field == Field::none && def.segment == -1 && def.joint == -1);
 }
 
 template <class Scalar>

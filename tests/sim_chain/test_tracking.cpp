@@ -25,8 +25,8 @@ Tracked<N> track(const ChainPlant& plant, const std::array<double, N>& from, con
                  double t_end, InputKind kind) {
   Tracked<N> out;
   chain::ChainGenerator<double, N> g;
-  const chain::ChainStatus st = g.plan_rest_to_rest(test::description<N>(plant), from, to, 0.0, 1.0);
-  EXPECT_TRUE(st.ok()) << st.what;
+  const Status st = g.plan_rest_to_rest(test::description<N>(plant), from, to, 0.0, 1.0);
+  EXPECT_TRUE(st.ok()) << describe(st.result);
   if (!st.ok()) return out;
   const ChainInput in = chain_feedforward_input(g, kind);
   for (double b : in.breakpoints) out.reversals += b > 0 && b < 1;

@@ -115,7 +115,7 @@ typedef struct flatarm_values_d {
 
 /* Opaque generator state. The implementation checks at compile time that the C++ generator
  * fits and that the alignment of the scalar is enough. */
-#define FLATARM_GENERATOR_WORDS 144
+#define FLATARM_GENERATOR_WORDS 152
 typedef struct flatarm_generator_f {
   float storage_[FLATARM_GENERATOR_WORDS];
 } flatarm_generator_f;

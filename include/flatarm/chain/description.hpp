@@ -111,7 +111,7 @@ ChainDescription<Scalar, 1> single_link(const Parameters<Scalar>& p,
 
 /// The validation rule of each JointDrive / JointAmplifier key (the single link's rules).
 /// The keys are the names of flatarm::kFields (Ks, Jh, b, fc, Km, Kg, Rm, eta_g, eta_m, vmax,
-/// imax), so ChainStatus::field names the bad one.
+/// imax), so Status::field names the bad one.
 inline constexpr std::array<Field, 11> kDriveFields{Field::Ks,    Field::Jh,   Field::b,   Field::fc,
                                                     Field::Km,    Field::Kg,   Field::Rm,  Field::eta_g,
                                                     Field::eta_m, Field::vmax, Field::imax};

@@ -89,20 +89,19 @@ class ChainGenerator : public FeedForward<ChainPolynomial<Scalar, N, Order>, Cha
   ChainGenerator() noexcept = default;
 
   /// Validates the description and builds the polynomials. On failure *this is unchanged.
-  ChainStatus plan(const ChainDescription<Scalar, N>& description, const Boundary& from, const Boundary& to,
-                   Scalar t1, Scalar t2) noexcept {
-    const ChainStatus check = validate(description);
+  Status plan(const ChainDescription<Scalar, N>& description, const Boundary& from, const Boundary& to,
+              Scalar t1, Scalar t2) noexcept {
+    const Status check = validate(description);
     if (!check.ok()) return check;
     int joint = -1;
     const Result r = trajectory_.build(from, to, t1, t2, &joint);
-    if (r != Result::Ok) return {r, joint, {}, "boundary"};
+    if (r != Result::Ok) return {r, Field::none, -1, static_cast<std::int16_t>(joint)};
     arm_ = Model::from(description);
     return {};
   }
 
-  ChainStatus plan_rest_to_rest(const ChainDescription<Scalar, N>& description,
-                                const std::array<Scalar, N>& from, const std::array<Scalar, N>& to, Scalar t1,
-                                Scalar t2) noexcept {
+  Status plan_rest_to_rest(const ChainDescription<Scalar, N>& description, const std::array<Scalar, N>& from,
+                           const std::array<Scalar, N>& to, Scalar t1, Scalar t2) noexcept {
     Boundary a{}, b{};
     for (int j = 0; j < N; ++j) {
       a[j] = at_rest<Scalar, Order>(from[j]);

@@ -42,40 +42,29 @@ struct ChainState {
   std::array<std::array<Scalar, 3>, N> load{};  ///< tau_L, tau_L', tau_L'' per joint [N m, N m/s, N m/s^2]
 };
 
-/// Outcome of validating a chain (or of planning its generator): the joint at fault and what.
-struct ChainStatus {
-  Result result{Result::Ok};
-  int joint{-1};             ///< 0-based joint index in chain order, -1 when no joint is at fault
-  Field field{Field::none};  ///< a drive or amplifier key (Ks, ..., imax), when that is the cause
-  const char* what{""};      ///< otherwise the geometric or inertial quantity at fault (static text)
-  constexpr bool ok() const noexcept { return result == Result::Ok; }
-};
-
 /// Checks what the inverse divides by or relies on: finite frames, a non-zero axis, mass >= 0,
 /// finite inertia, finite gravity, and each drive key by the single link's rules.
 template <class Scalar, int N>
-ChainStatus validate(const ChainDescription<Scalar, N>& d) noexcept {
-  auto bad = [](int j, const char* what) {
-    return ChainStatus{Result::InvalidDescription, j, Field::none, what};
-  };
+Status validate(const ChainDescription<Scalar, N>& d) noexcept {
+  // Status::joint names the joint at fault, Status::field a drive or amplifier key.
+  auto bad = [](int j, Result r) { return Status{r, Field::none, -1, static_cast<std::int16_t>(j)}; };
   for (int j = 0; j < N; ++j) {
     const JointFrame<Scalar>& f = d.joints[j];
-    if (!f.origin_R.allFinite() || !f.origin_p.allFinite()) return bad(j, "joint origin is not finite");
-    if (!f.axis.allFinite() || !(f.axis.norm() > Scalar(0)))
-      return bad(j, "joint axis is zero or not finite");
+    if (!f.origin_R.allFinite() || !f.origin_p.allFinite()) return bad(j, Result::JointOriginNotFinite);
+    if (!f.axis.allFinite() || !(f.axis.norm() > Scalar(0))) return bad(j, Result::JointAxisInvalid);
     const LinkInertia<Scalar>& l = d.links[j];
-    if (!std::isfinite(l.mass) || l.mass < Scalar(0)) return bad(j, "link mass must be finite and >= 0");
-    if (!l.com.allFinite()) return bad(j, "link centre of mass is not finite");
-    if (!l.inertia.allFinite()) return bad(j, "link inertia is not finite");
+    if (!std::isfinite(l.mass) || l.mass < Scalar(0)) return bad(j, Result::LinkMassInvalid);
+    if (!l.com.allFinite()) return bad(j, Result::LinkComNotFinite);
+    if (!l.inertia.allFinite()) return bad(j, Result::LinkInertiaNotFinite);
     JointDrive<Scalar> drive = d.drives[j];
     JointAmplifier<Scalar> amp = d.amplifiers[j];
     for (const Field field : kDriveFields) {
       const Result e =
           check_value(kFields[static_cast<std::size_t>(field)].rule, *drive_field(drive, amp, field));
-      if (e != Result::Ok) return ChainStatus{e, j, field, "drive"};
+      if (e != Result::Ok) return Status{e, field, -1, static_cast<std::int16_t>(j)};
     }
   }
-  if (!d.gravity.allFinite()) return bad(-1, "gravity is not finite");
+  if (!d.gravity.allFinite()) return bad(-1, Result::GravityNotFinite);
   return {};
 }
 
