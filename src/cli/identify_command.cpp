@@ -9,6 +9,9 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <cerrno>
+#include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "command.hpp"
@@ -89,40 +92,58 @@ std::string parameter_file(const identify::Estimate& est, const Amplifier<double
   return text;
 }
 
-/// Measured against re-simulated theta and alpha, drawn by gnuplot into `path` (written to a
-/// temporary file first and renamed by the caller). False with a message.
-bool draw(const identify::Recording& r, const sim::Simulation& s, const std::string& png,
-          std::string& error) {
-  char dir[] = "/tmp/flatarm-identify-XXXXXX";
-  if (!mkdtemp(dir)) {
-    error = "--plot: cannot create a temporary directory";
+/// gnuplot's PNG of the measured against the re-simulated theta and alpha, into `sink`. The
+/// script, with the data inline, reaches gnuplot on its stdin from an anonymous temporary
+/// file, and the PNG comes back on its stdout: no path of the user's enters the script (a
+/// quote in it cannot become a gnuplot command), and nothing is left in /tmp however the
+/// process ends. False with a message.
+bool draw(const identify::Recording& r, const sim::Simulation& s, Output& sink, std::string& error) {
+  std::FILE* script = std::tmpfile();
+  if (script == nullptr) {
+    error = "--plot: cannot create a temporary file for gnuplot's script";
     return false;
   }
-  const std::string csv = std::string(dir) + "/fit.csv", script = std::string(dir) + "/fit.gp";
-  {
-    std::ofstream f(csv);
-    f << "t,theta,theta_sim,alpha,alpha_sim\n";
-    for (std::size_t k = 0; k < r.size() && k < s.samples.size(); ++k)
-      f << r.t[k] << ',' << r.theta[k] << ',' << s.samples[k].x.theta << ',' << r.alpha[k] << ','
-        << s.samples[k].x.alpha << '\n';
-    std::ofstream gp(script);
-    gp << "set datafile separator ','\nset terminal pngcairo size 1200,800 font 'Sans,10'\n"
-       << "set output '" << png << "'\nset grid\nset multiplot layout 2,1 title 'measured and re-simulated "
-       << "with the identified parameters'\nset ylabel 'theta [rad]'\nplot '" << csv
-       << "' every ::1 using 1:2 with lines title 'measured', '' every ::1 using 1:3 with lines title "
-          "'simulated'\nset xlabel 't [s]'\nset ylabel 'alpha [rad]'\nplot '"
-       << csv
-       << "' every ::1 using 1:4 with lines title 'measured', '' every ::1 using 1:5 with lines title "
-          "'simulated'\nunset multiplot\n";
-    if (!f || !gp) error = "--plot: cannot write the temporary plot data";
+  std::fputs("set terminal pngcairo size 1200,800 font 'Sans,10'\nset output\n$fit << EOD\n", script);
+  for (std::size_t k = 0; k < r.size() && k < s.samples.size(); ++k)
+    std::fprintf(script, "%.9g %.9g %.9g %.9g %.9g\n", r.t[k], r.theta[k], s.samples[k].x.theta, r.alpha[k],
+                 s.samples[k].x.alpha);
+  std::fputs(
+      "EOD\nset grid\nset multiplot layout 2,1 title 'measured and re-simulated with the identified "
+      "parameters'\nset ylabel 'theta [rad]'\nplot $fit using 1:2 with lines title 'measured', $fit using "
+      "1:3 with lines title 'simulated'\nset xlabel 't [s]'\nset ylabel 'alpha [rad]'\nplot $fit using 1:4 "
+      "with lines title 'measured', $fit using 1:5 with lines title 'simulated'\nunset multiplot\n",
+      script);
+  int png[2] = {-1, -1};
+  if (std::fflush(script) != 0 || std::fseek(script, 0, SEEK_SET) != 0 || pipe(png) != 0) {
+    std::fclose(script);
+    error = "--plot: cannot write gnuplot's script";
+    return false;
   }
-  const int rc =
-      error.empty() ? std::system(("gnuplot '" + script + "' >/dev/null 2>&1 </dev/null").c_str()) : -1;
-  std::remove(csv.c_str());
-  std::remove(script.c_str());
-  rmdir(dir);
-  if (!error.empty()) return false;
-  if (rc != 0) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    if (null < 0 || dup2(fileno(script), 0) < 0 || dup2(png[1], 1) < 0 || dup2(null, 2) < 0) _exit(127);
+    close(png[0]);
+    execlp("gnuplot", "gnuplot", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(png[1]);
+  std::fclose(script);
+  std::size_t bytes = 0;
+  if (pid > 0) {
+    char buf[1 << 16];
+    while (true) {
+      const ssize_t n = read(png[0], buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      sink.write(buf, static_cast<std::size_t>(n));
+      bytes += static_cast<std::size_t>(n);
+    }
+  }
+  close(png[0]);
+  int status = 0;
+  while (pid > 0 && waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  if (pid < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes == 0) {
     error = "--plot: gnuplot failed (is gnuplot with the pngcairo terminal installed?)";
     return false;
   }
@@ -135,9 +156,14 @@ int run_identify(const IdentifyCommand& cmd, const ParameterSet<double>& ps, std
     return fail(err, "--duration and --rate go with --experiment");
   if (cmd.data.empty()) return fail(err, "expected a recording DATA.csv (or --experiment)");
   std::string error;
-  if (!cmd.plot.empty() && cmd.plot == cmd.output) return fail(err, "--plot and --output name the same file");
-  Output sink(out);
+  const bool output_is_stdout = cmd.output.empty() || cmd.output == "-";
+  if (!cmd.plot.empty() && (cmd.plot == "-" ? output_is_stdout : same_output_file(cmd.plot, cmd.output)))
+    return fail(err, "--plot and --output name the same file");
+  // Both files are made (as temporaries) before any work, so that an unwritable place is
+  // reported at once; each replaces its target only when complete.
+  Output sink(out), plot(out);
   if (!sink.open_file(cmd.output, "--output", error)) return fail(err, error);
+  if (!cmd.plot.empty() && !plot.open_file(cmd.plot, "--plot", error)) return fail(err, error);
   identify::Recording r;
   if (!identify::read_recording(cmd.data, r, error)) return fail(err, error);
   identify::Estimate est;
@@ -152,23 +178,11 @@ int run_identify(const IdentifyCommand& cmd, const ParameterSet<double>& ps, std
   eth = std::sqrt(eth / double(s.samples.size()));
   eal = std::sqrt(eal / double(s.samples.size()));
 
-  std::string png_temp;
-  if (!cmd.plot.empty()) {
-    png_temp = cmd.plot + ".tmp-" + std::to_string(getpid());
-    if (!draw(r, s, png_temp, error)) {
-      std::remove(png_temp.c_str());
-      return fail(err, error, kExitInternal);
-    }
-  }
+  if (!cmd.plot.empty() && !draw(r, s, plot, error)) return fail(err, error, kExitInternal);
   const std::string text = parameter_file(est, ps.amplifier, cmd.data);
-  if (!sink.write(text.data(), text.size()) || !sink.commit(error)) {
-    if (!png_temp.empty()) std::remove(png_temp.c_str());
-    return fail(err, error.empty() ? std::string("write failed") : error);
-  }
-  if (!png_temp.empty() && std::rename(png_temp.c_str(), cmd.plot.c_str()) != 0) {
-    std::remove(png_temp.c_str());
-    return fail(err, "--plot: cannot rename the plot into " + cmd.plot, kExitInternal);
-  }
+  if (!sink.write(text.data(), text.size())) return fail(err, "--output: write failed", kExitInternal);
+  if (!cmd.plot.empty() && !plot.commit(error)) return fail(err, error, kExitInternal);
+  if (!sink.commit(error)) return fail(err, error, kExitInternal);
 
   const identify::FitSummary& f = est.fit;
   const std::string pre = "flatarm identify: ";

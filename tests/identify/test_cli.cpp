@@ -225,6 +225,35 @@ TEST_F(IdentifyCli, PlotIsWrittenWithTheParameterFile) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 3);  // no temporaries left
 }
 
+// The plot's name never enters gnuplot's script: a quote and a gnuplot command in it give a
+// file of that name and run nothing. "-" is stdout. A plot that cannot be written is refused
+// before any work, with no parameter file made.
+TEST_F(IdentifyCli, PlotNamesAreDataNotScript) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const Parameters<double> nominal;
+  const std::string data = write("rec.csv", csv(simulated_recording(nominal, nominal, 12.0)));
+  const std::string hostile = path("fit'; system('touch pwned'); '.png");
+  auto r = test::run_cli({"identify", data, "--output", path("id.toml"), "--plot", hostile});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(hostile));
+  EXPECT_FALSE(fs::exists(path("pwned")));
+  EXPECT_FALSE(fs::exists(fs::current_path() / "pwned"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 3);  // rec, id, plot
+  r = test::run_cli({"identify", data, "--output", path("id2.toml"), "--plot", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_GT(r.out.size(), 8u);
+  EXPECT_EQ(r.out.substr(1, 3), "PNG");
+  EXPECT_TRUE(fs::exists(path("id2.toml")));
+  r = test::run_cli({"identify", data, "--plot", "-"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("same file"), std::string::npos) << r.err;
+  r = test::run_cli({"identify", data, "--output", path("id3.toml"), "--plot", path("missing/fit.png")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--plot"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(fs::exists(path("id3.toml")));
+}
+
 TEST_F(IdentifyCli, OptionMisuse) {
   EXPECT_EQ(test::run_cli({"identify"}).status, 2);
   EXPECT_EQ(test::run_cli({"identify", "--experiment", "x.csv"}).status, 2);
