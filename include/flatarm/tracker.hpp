@@ -61,6 +61,19 @@ struct TrackerDesign {
   /// Innovations below this fraction of a count are ignored (0.5: a prediction that rounds to
   /// the count read learns nothing from it). Unused with counts_per_rev = 0.
   Scalar deadzone{Scalar(0.5)};
+  /// Hold settling (after t2, counts_per_rev > 0): when the mean of the measured y over one
+  /// link period is off y2 by more than this many counts, the motor is crept to the count that
+  /// cancels it. 0 turns settling off.
+  Scalar settle_deadband{Scalar(0.75)};
+  /// At most this many corrections after t2; then the hold is frozen for good (no hunting).
+  int settle_corrections{3};
+  /// A correction starts at this fraction of the model's Coulomb voltage fc Rm/(Kg Km) past the
+  /// holding voltage (just short of breaking the motor loose) ...
+  Scalar settle_start{Scalar(0.7)};
+  /// ... and ramps at this rate [V/s] until the motor is seen to move (one count), then holds
+  /// the voltage: the motor creeps at about Kg Km/(Rm (b + Kg^2 Km^2/Rm)) rad/s per volt past
+  /// its breakaway (no Stribeck drop: static = kinetic friction).
+  Scalar settle_ramp{Scalar(20)};
 };
 
 /// The gains the controller runs with: designed by design_tracker(), or set by hand.
@@ -85,6 +98,14 @@ struct TrackerGains {
   Mat<1, 4> a{Mat<1, 4>::Zero()};   ///< e'''' = a . z~ + b dV
   Scalar b{};                       ///< [rad/(s^4 V)]
   Mat<1, 4> kz{Mat<1, 4>::Zero()};  ///< V per unit of z~
+  // Hold settling (TrackerDesign::settle_*); settle_window 0: off.
+  int settle_window{};          ///< samples in one period of the link with the motor stuck
+  int settle_corrections{};     ///< corrections allowed after t2
+  Scalar settle_deadband{};     ///< [rad] of y
+  Scalar settle_count{};        ///< one encoder count [rad]
+  Scalar settle_theta_per_y{};  ///< motor angle that moves the stuck link's rest y by 1 rad
+  Scalar settle_start{};        ///< [V] past the holding voltage
+  Scalar settle_ramp{};         ///< [V/s]
 };
 
 enum class TrackerResult : std::uint8_t {
@@ -158,7 +179,10 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
   bool ok = detail::finite_positive(d.rate) && detail::finite_positive(d.disturbance_noise) &&
             detail::finite_positive(d.motor_noise) && detail::finite_positive(d.link_noise) &&
             detail::finite_positive(d.vmax) && std::isfinite(d.deadzone) && d.deadzone >= Scalar(0) &&
-            std::isfinite(d.counts_per_rev) && d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin);
+            std::isfinite(d.counts_per_rev) && d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin) &&
+            std::isfinite(d.settle_deadband) && d.settle_deadband >= Scalar(0) && d.settle_corrections >= 0 &&
+            std::isfinite(d.settle_start) && d.settle_start >= Scalar(0) &&
+            detail::finite_positive(d.settle_ramp);
   for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
   if (!ok) return TrackerResult::InvalidDesign;
   if constexpr (!std::is_same_v<Scalar, double>) {
@@ -173,6 +197,10 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     dd.link_noise = double(d.link_noise);
     dd.vmax = double(d.vmax);
     dd.deadzone = double(d.deadzone);
+    dd.settle_deadband = double(d.settle_deadband);
+    dd.settle_corrections = d.settle_corrections;
+    dd.settle_start = double(d.settle_start);
+    dd.settle_ramp = double(d.settle_ramp);
     TrackerGains<double> gd;
     const TrackerResult r = design_tracker(detail::cast_model<double>(md), dd, double(y_lin), gd);
     if (r != TrackerResult::Ok) return r;
@@ -185,6 +213,10 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.kz = gd.kz.template cast<Scalar>();
     g.ki = Scalar(gd.ki), g.kd = Scalar(gd.kd), g.period = Scalar(gd.period), g.vmax = Scalar(gd.vmax);
     g.deadzone = Scalar(gd.deadzone), g.b = Scalar(gd.b);
+    g.settle_window = gd.settle_window, g.settle_corrections = gd.settle_corrections;
+    g.settle_deadband = Scalar(gd.settle_deadband), g.settle_count = Scalar(gd.settle_count);
+    g.settle_theta_per_y = Scalar(gd.settle_theta_per_y);
+    g.settle_start = Scalar(gd.settle_start), g.settle_ramp = Scalar(gd.settle_ramp);
     out = g;
     return r;
   } else {
@@ -272,6 +304,20 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.period = T;
     g.vmax = d.vmax;
     g.deadzone = d.counts_per_rev > Scalar(0) ? d.deadzone * q : Scalar(0);
+    // Settling: with the motor stuck the link is an undamped oscillator, JL y'' = c y - Ks (y - theta),
+    // at w = sqrt((Ks - c)/JL) about y = Ks theta/(Ks - c): the mean over one period is its rest.
+    const Scalar w_link = std::sqrt((md.Ks - c) * iJL);
+    if (d.counts_per_rev > Scalar(0) && d.settle_deadband > Scalar(0) && d.settle_corrections > 0 &&
+        std::isfinite(w_link) && w_link > Scalar(0)) {
+      const Scalar n = std::round(Scalar(6.283185307179586477) / (w_link * T));
+      g.settle_window = n >= Scalar(1) && n < Scalar(1e6) ? static_cast<int>(n) : 0;
+    }
+    g.settle_corrections = d.settle_corrections;
+    g.settle_deadband = d.settle_deadband * q;
+    g.settle_count = q;
+    g.settle_theta_per_y = (md.Ks - c) / md.Ks;
+    g.settle_start = d.settle_start * md.fc * md.volts_per_nm;
+    g.settle_ramp = d.settle_ramp;
     out = g;
     return TrackerResult::Ok;
   }
@@ -319,6 +365,7 @@ class Tracker {
   void reset() noexcept {
     x_.setZero();
     integral_ = Scalar(0);
+    settle_ = Settle{};
   }
 
   /// One cycle at t_k: encoder angles theta, alpha at t_k and the plan's hold sample for
@@ -349,6 +396,9 @@ class Tracker {
     if (!out.measured) dv = Scalar(0);
     Scalar v = out.feedforward + dv;
     out.saturated = false;
+    bool creeping = false;
+    if (hold.phase == Phase::After && out.measured && g.settle_window > 0)
+      creeping = settle(theta - theta_ref, alpha - alpha_ref, out.feedforward, v);
     if (v > g.vmax) v = g.vmax, out.saturated = true;
     if (v < -g.vmax) v = -g.vmax, out.saturated = true;
     if (!std::isfinite(v)) v = Scalar(0);
@@ -363,16 +413,78 @@ class Tracker {
     out.feedback = applied;
     out.error = e;
     out.disturbance = x_(4);
-    // Predict to t_k + T with the voltage actually applied.
-    if (out.measured && std::isfinite(applied)) x_ = g.Phi * x_ + g.Gamma * applied;
+    // Predict to t_k + T with the voltage actually applied. Not while a settling correction
+    // drives the motor against static friction, which the error model does not have: settle()
+    // restarts the filter from the encoders when the correction ends.
+    if (out.measured && std::isfinite(applied) && !creeping) x_ = g.Phi * x_ + g.Gamma * applied;
   }
 
  private:
   static Scalar dead(Scalar r, Scalar w) noexcept { return r > w ? r - w : (r < -w ? r + w : Scalar(0)); }
 
+  /// Hold settling after t2, from the measured errors of theta and alpha (quantized). The
+  /// frozen hold leaves the motor stuck wherever the move ended: a static error of y, whatever
+  /// its cause (friction, or a link-side mismatch in Ks or m that the motor-side disturbance
+  /// cannot explain). Averaging the measured y over one link period gives the stuck link's rest
+  /// y (the undamped oscillation averages out); when it is outside the deadband, the motor is
+  /// crept to the count that moves it to y2: the voltage jumps to just short of breakaway,
+  /// ramps until the motor is seen to move, then holds, and falls back to the hold when the
+  /// motor angle reaches the goal. At most settle_corrections times, then frozen for good.
+  /// Returns true while a correction overrides v.
+  bool settle(Scalar th, Scalar al, Scalar ff, Scalar& v) noexcept {
+    const TrackerGains<Scalar>& g = gains_;
+    Settle& st = settle_;
+    const Scalar half = Scalar(0.5) * g.settle_count;
+    if (st.stage == Settle::Done) return false;
+    if (st.stage == Settle::Averaging) {
+      st.sum_y += th + al, st.sum_theta += th;
+      if (++st.n < g.settle_window) return false;
+      const Scalar mean_y = st.sum_y / Scalar(st.n), mean_theta = st.sum_theta / Scalar(st.n);
+      st.n = 0, st.sum_y = Scalar(0), st.sum_theta = Scalar(0);
+      if (!(std::fabs(mean_y) > g.settle_deadband) || st.corrections >= g.settle_corrections) {
+        st.stage = Settle::Done;
+        return false;
+      }
+      st.goal = mean_theta - g.settle_theta_per_y * mean_y;
+      st.from = mean_theta;
+      st.sign = mean_y > Scalar(0) ? Scalar(-1) : Scalar(1);
+      st.push = g.settle_start;
+      st.time = Scalar(0);
+      st.stage = Settle::Ramping;
+      ++st.corrections;
+    }
+    // Ramping or Creeping: stop at the goal's count (or after a second without getting there).
+    const bool arrived = st.sign * (th - st.goal) >= -half;
+    st.time += g.period;
+    if (arrived || st.time > Scalar(1)) {
+      st.stage = Settle::Averaging;
+      // Restart the filter from the encoders: the arm is (nearly) at rest again.
+      x_(0) = th, x_(1) = Scalar(0), x_(2) = al, x_(3) = Scalar(0);
+      return false;
+    }
+    if (st.stage == Settle::Ramping) {
+      if (st.sign * (th - st.from) >= half)
+        st.stage = Settle::Creeping;
+      else
+        st.push += g.settle_ramp * g.period;
+    }
+    v = ff + st.sign * st.push;
+    return true;
+  }
+
+  struct Settle {
+    enum Stage : std::uint8_t { Averaging, Ramping, Creeping, Done };
+    Stage stage{Averaging};
+    int n{};            ///< samples in the average so far
+    int corrections{};  ///< corrections started
+    Scalar sum_y{}, sum_theta{};
+    Scalar goal{}, from{}, sign{}, push{}, time{};
+  };
+
   TrackerGains<Scalar> gains_{};
   typename TrackerGains<Scalar>::Vector5 x_{TrackerGains<Scalar>::Vector5::Zero()};
   Scalar integral_{};
+  Settle settle_{};
 };
 
 /// One cycle of generator + controller: the hold sample of `ff` over [t_k, t_k + T) and the
