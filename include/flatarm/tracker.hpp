@@ -66,7 +66,7 @@ struct TrackerDesign {
   /// cancels it. 0 turns settling off.
   Scalar settle_deadband{Scalar(0.75)};
   /// At most this many corrections after t2; then the hold is frozen for good (no hunting).
-  int settle_corrections{3};
+  int settle_corrections{2};
   /// A correction starts at this fraction of the model's Coulomb voltage fc Rm/(Kg Km) past the
   /// holding voltage (just short of breaking the motor loose) ...
   Scalar settle_start{Scalar(0.7)};
@@ -74,6 +74,9 @@ struct TrackerDesign {
   /// the voltage: the motor creeps at about Kg Km/(Rm (b + Kg^2 Km^2/Rm)) rad/s per volt past
   /// its breakaway (no Stribeck drop: static = kinetic friction).
   Scalar settle_ramp{Scalar(20)};
+  /// Once loose, the motor follows a ramp to the goal lasting one link period (the jerks at its
+  /// two ends cancel in the link), by a PI loop on the motor angle with both poles here [rad/s].
+  Scalar settle_loop{Scalar(40)};
 };
 
 /// The gains the controller runs with: designed by design_tracker(), or set by hand.
@@ -99,13 +102,16 @@ struct TrackerGains {
   Scalar b{};                       ///< [rad/(s^4 V)]
   Mat<1, 4> kz{Mat<1, 4>::Zero()};  ///< V per unit of z~
   // Hold settling (TrackerDesign::settle_*); settle_window 0: off.
-  int settle_window{};          ///< samples in one period of the link with the motor stuck
-  int settle_corrections{};     ///< corrections allowed after t2
-  Scalar settle_deadband{};     ///< [rad] of y
-  Scalar settle_count{};        ///< one encoder count [rad]
-  Scalar settle_theta_per_y{};  ///< motor angle that moves the stuck link's rest y by 1 rad
-  Scalar settle_start{};        ///< [V] past the holding voltage
-  Scalar settle_ramp{};         ///< [V/s]
+  int settle_window{};              ///< samples in one period of the link with the motor stuck
+  int settle_corrections{};         ///< corrections allowed after t2
+  Scalar settle_deadband{};         ///< [rad] of y
+  Scalar settle_count{};            ///< one encoder count [rad]
+  Scalar settle_theta_per_y{};      ///< motor angle that moves the stuck link's rest y by 1 rad
+  Scalar settle_start{};            ///< [V] past the holding voltage
+  Scalar settle_ramp{};             ///< [V/s]
+  Scalar settle_link_period{};      ///< 2 pi/w of the link with the motor stuck [s]
+  Scalar settle_speed{};            ///< motor speed per volt past breakaway [rad/(s V)]
+  Scalar settle_kp{}, settle_ki{};  ///< the creep's position loop [V/rad], [V/(rad s)]
 };
 
 enum class TrackerResult : std::uint8_t {
@@ -182,7 +188,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
             std::isfinite(d.counts_per_rev) && d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin) &&
             std::isfinite(d.settle_deadband) && d.settle_deadband >= Scalar(0) && d.settle_corrections >= 0 &&
             std::isfinite(d.settle_start) && d.settle_start >= Scalar(0) &&
-            detail::finite_positive(d.settle_ramp);
+            detail::finite_positive(d.settle_ramp) && detail::finite_positive(d.settle_loop);
   for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
   if (!ok) return TrackerResult::InvalidDesign;
   if constexpr (!std::is_same_v<Scalar, double>) {
@@ -201,6 +207,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     dd.settle_corrections = d.settle_corrections;
     dd.settle_start = double(d.settle_start);
     dd.settle_ramp = double(d.settle_ramp);
+    dd.settle_loop = double(d.settle_loop);
     TrackerGains<double> gd;
     const TrackerResult r = design_tracker(detail::cast_model<double>(md), dd, double(y_lin), gd);
     if (r != TrackerResult::Ok) return r;
@@ -217,6 +224,9 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.settle_deadband = Scalar(gd.settle_deadband), g.settle_count = Scalar(gd.settle_count);
     g.settle_theta_per_y = Scalar(gd.settle_theta_per_y);
     g.settle_start = Scalar(gd.settle_start), g.settle_ramp = Scalar(gd.settle_ramp);
+    g.settle_link_period = Scalar(gd.settle_link_period);
+    g.settle_speed = Scalar(gd.settle_speed), g.settle_kp = Scalar(gd.settle_kp),
+    g.settle_ki = Scalar(gd.settle_ki);
     out = g;
     return r;
   } else {
@@ -309,15 +319,21 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     const Scalar w_link = std::sqrt((md.Ks - c) * iJL);
     if (d.counts_per_rev > Scalar(0) && d.settle_deadband > Scalar(0) && d.settle_corrections > 0 &&
         std::isfinite(w_link) && w_link > Scalar(0)) {
-      const Scalar n = std::round(Scalar(6.283185307179586477) / (w_link * T));
+      const Scalar n = std::round(Scalar(1.15) * Scalar(6.283185307179586477) / (w_link * T));
       g.settle_window = n >= Scalar(1) && n < Scalar(1e6) ? static_cast<int>(n) : 0;
     }
+    g.settle_link_period = Scalar(6.283185307179586477) / w_link;
     g.settle_corrections = d.settle_corrections;
     g.settle_deadband = d.settle_deadband * q;
     g.settle_count = q;
     g.settle_theta_per_y = (md.Ks - c) / md.Ks;
     g.settle_start = d.settle_start * md.fc * md.volts_per_nm;
     g.settle_ramp = d.settle_ramp;
+    // Sliding, the motor is a velocity source: speed = gv (V - V_breakaway)/Bm (time constant
+    // Jh/Bm, 7 ms). The creep's PI loop on the motor angle puts both poles at settle_loop.
+    g.settle_speed = gv / Bm;
+    g.settle_kp = Scalar(2) * d.settle_loop / g.settle_speed;
+    g.settle_ki = d.settle_loop * d.settle_loop / g.settle_speed;
     out = g;
     return TrackerResult::Ok;
   }
@@ -437,10 +453,15 @@ class Tracker {
     const Scalar half = Scalar(0.5) * g.settle_count;
     if (st.stage == Settle::Done) return false;
     if (st.stage == Settle::Averaging) {
-      st.sum_y += th + al, st.sum_theta += th;
+      // A stuck motor's reading is a count, up to half a count off; where a correction stopped it
+      // is known better: at the edge of the count it had just entered.
+      const Scalar th_best = st.edge_valid && th == st.edge_count ? st.edge : th;
+      const Scalar y = th_best + al;
+      if (st.n == 0 || y > st.y_max) st.y_max = y;
+      if (st.n == 0 || y < st.y_min) st.y_min = y;
       if (++st.n < g.settle_window) return false;
-      const Scalar mean_y = st.sum_y / Scalar(st.n), mean_theta = st.sum_theta / Scalar(st.n);
-      st.n = 0, st.sum_y = Scalar(0), st.sum_theta = Scalar(0);
+      const Scalar mean_y = Scalar(0.5) * (st.y_max + st.y_min), mean_theta = th_best;
+      st.n = 0;
       if (!(std::fabs(mean_y) > g.settle_deadband) || st.corrections >= g.settle_corrections) {
         st.stage = Settle::Done;
         return false;
@@ -454,21 +475,45 @@ class Tracker {
       ++st.corrections;
     }
     // Ramping or Creeping: stop at the goal's count (or after a second without getting there).
-    const bool arrived = st.sign * (th - st.goal) >= -half;
+    // Arrived: the reading reached the count whose entering edge is the nearest to the goal.
+    const bool arrived = st.sign * (th - st.goal) >= Scalar(0);
     st.time += g.period;
     if (arrived || st.time > Scalar(1)) {
       st.stage = Settle::Averaging;
+      st.edge_valid = arrived;
+      st.edge_count = th;
+      st.edge = th - st.sign * half;
       // Restart the filter from the encoders: the arm is (nearly) at rest again.
       x_(0) = th, x_(1) = Scalar(0), x_(2) = al, x_(3) = Scalar(0);
       return false;
     }
     if (st.stage == Settle::Ramping) {
-      if (st.sign * (th - st.from) >= half)
+      if (st.sign * (th - st.from) >= half) {
+        // Loose, and at the edge of the next count: it broke away about t ago, t the time a
+        // speed growing at settle_speed r takes to cover half a count; the ramp was r t past
+        // the breakaway voltage then, half of it is kept.
+        const Scalar t = std::sqrt(g.settle_count / (g.settle_speed * g.settle_ramp));
+        st.push -= Scalar(0.5) * g.settle_ramp * t;
+        // One link period from here to the goal: the link's responses to the start and the end
+        // of a constant speed cancel (for the model's link).
+        st.speed = std::fabs(st.goal - st.from) / g.settle_link_period;
+        st.from += st.sign * half;
+        st.ramp_time = Scalar(0);
         st.stage = Settle::Creeping;
-      else
+      } else {
         st.push += g.settle_ramp * g.period;
+        v = ff + st.sign * st.push;
+        return true;
+      }
     }
-    v = ff + st.sign * st.push;
+    // Creeping: a PI loop on the motor angle along the ramp to the goal, on top of the
+    // breakaway voltage (the integral corrects its estimate).
+    st.ramp_time += g.period;
+    Scalar ref = st.from + st.sign * st.speed * st.ramp_time;
+    if (st.sign * (ref - st.goal) > Scalar(0)) ref = st.goal;
+    const Scalar err = st.sign * (ref - th);
+    st.push += g.settle_ki * g.period * err;
+    v = ff + st.sign * (st.push + st.speed / g.settle_speed + g.settle_kp * err);
     return true;
   }
 
@@ -477,8 +522,10 @@ class Tracker {
     Stage stage{Averaging};
     int n{};            ///< samples in the average so far
     int corrections{};  ///< corrections started
-    Scalar sum_y{}, sum_theta{};
-    Scalar goal{}, from{}, sign{}, push{}, time{};
+    Scalar y_max{}, y_min{};
+    Scalar goal{}, from{}, sign{}, push{}, time{}, speed{}, ramp_time{};
+    bool edge_valid{false};       ///< the motor stopped just past a count's edge ...
+    Scalar edge_count{}, edge{};  ///< ... reading edge_count, at the edge
   };
 
   TrackerGains<Scalar> gains_{};
