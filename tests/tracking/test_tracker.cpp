@@ -146,6 +146,11 @@ TYPED_TEST(TrackerTest, RejectsBadDesigns) {
   EXPECT_EQ(bad([](TrackerDesign<S>& d) { d.vmax = S(0); }), TrackerResult::InvalidDesign);
   EXPECT_EQ(bad([](TrackerDesign<S>& d) { d.counts_per_rev = -S(1); }), TrackerResult::InvalidDesign);
   EXPECT_EQ(bad([](TrackerDesign<S>& d) { d.disturbance_noise = S(0); }), TrackerResult::InvalidDesign);
+  EXPECT_EQ(bad([](TrackerDesign<S>& d) { d.settle_deadband = -S(1); }), TrackerResult::InvalidDesign);
+  EXPECT_EQ(bad([](TrackerDesign<S>& d) { d.settle_corrections = -1; }), TrackerResult::InvalidDesign);
+  EXPECT_EQ(bad([](TrackerDesign<S>& d) { d.settle_ramp = S(0); }), TrackerResult::InvalidDesign);
+  EXPECT_EQ(bad([](TrackerDesign<S>& d) { d.settle_loop = std::numeric_limits<S>::quiet_NaN(); }),
+            TrackerResult::InvalidDesign);
   EXPECT_EQ(design_tracker(md, TrackerDesign<S>{}, std::numeric_limits<S>::infinity(), g),
             TrackerResult::InvalidDesign);
   EXPECT_EQ(g.ki, before.ki);  // unchanged on failure
@@ -243,8 +248,66 @@ TYPED_TEST(TrackerTest, CycleDoesNotAllocate) {
   const long before = test::allocations();
   ASSERT_EQ(t.configure(gen.model(), TrackerDesign<S>{}, S(0.06)), TrackerResult::Ok);
   TrackerOutput<S> out;
-  for (int k = 0; k < 100; ++k) track(gen, t, S(k) * S(0.01), S(0.001) * S(k), S(0), out);
+  // Through the move and the hold's settling (a reading 2 mrad off after t2).
+  for (int k = 0; k < 3000; ++k) track(gen, t, S(k) * S(1e-3), k < 1000 ? S(0) : S(0.002), S(0), out);
   EXPECT_EQ(test::allocations(), before);
+}
+
+TYPED_TEST(TrackerTest, SettlingWindowIsALinkPeriodWithMargin) {
+  using S = TypeParam;
+  const Parameters<double> p = Parameters<double>::table1();
+  // The stuck motor's link, written out: JL y'' = m g h cos(y2) y - Ks (y - theta).
+  const double w = std::sqrt((p.Ks - p.m * p.g * p.h * std::cos(0.06)) / p.JL);
+  Tracker<S> t;
+  ASSERT_EQ(t.configure(Model<S>::from(Parameters<S>::table1()), TrackerDesign<S>{}, S(0.06)),
+            TrackerResult::Ok);
+  EXPECT_EQ(t.gains().settle_window, static_cast<int>(std::round(1.15 * 2 * M_PI / w / 1e-3)));
+  EXPECT_NEAR(double(t.gains().settle_link_period), 2 * M_PI / w, 1e-5);
+  TrackerDesign<S> exact;
+  exact.counts_per_rev = S(0);  // exact angles: no settling
+  ASSERT_EQ(t.configure(Model<S>::from(Parameters<S>::table1()), exact, S(0.06)), TrackerResult::Ok);
+  EXPECT_EQ(t.gains().settle_window, 0);
+}
+
+TYPED_TEST(TrackerTest, SettlingIsBoundedWhenTheMotorNeverMoves) {
+  // After t2 the encoders read the motor 3 counts behind the plan and never moving. The hold
+  // waits one window, then pushes forward from settle_start of the Coulomb voltage, gives up
+  // after a second, tries once more, and then holds for good: settle_corrections pushes.
+  using S = TypeParam;
+  const Parameters<double> p = Parameters<double>::table1();
+  Generator<S> gen;
+  ASSERT_TRUE(gen.plan_rest_to_rest(Parameters<S>::table1(), S(0), S(0.06), S(0), S(1)).ok());
+  Tracker<S> t;
+  const TrackerDesign<S> d;
+  ASSERT_EQ(t.configure(gen.model(), d, S(0.06)), TrackerResult::Ok);
+  const double q = 2 * M_PI / 4096, coulomb = p.fc * p.Rm / (p.Kg * p.Km);
+  Sample<S> end{};
+  gen.sample(S(1), end);
+  int pushes = 0, first_push = -1;
+  bool pushing = false;
+  double first = 0, last_push_end = 0;
+  for (int k = 0; k < 7000; ++k) {
+    const S tk = S(k) * S(1e-3);
+    Sample<S> at{};
+    gen.sample(tk, at);
+    const bool after = k > 1000;
+    TrackerOutput<S> out;
+    track(gen, t, tk, after ? end.x.theta - S(3 * q) : at.x.theta, after ? end.x.alpha : at.x.alpha, out);
+    const double push = double(out.voltage - out.feedforward);
+    ASSERT_GT(push, after ? -2.0 : -1e-2) << "t = " << tk;  // never backwards
+    if (!pushing && push > 3) {
+      if (pushes == 0) first_push = k, first = push;
+      ++pushes;
+    }
+    if (pushing && push <= 3) last_push_end = double(tk);
+    pushing = push > 3;
+  }
+  EXPECT_EQ(pushes, d.settle_corrections);
+  // One window after t2: the hold sample of k = 1000 is the first past t2 (its midpoint is).
+  EXPECT_EQ(first_push, 1000 + t.gains().settle_window - 1);
+  EXPECT_NEAR(first, double(d.settle_start) * coulomb + double(d.settle_ramp) * 1e-3, 1e-3);
+  EXPECT_FALSE(pushing);
+  EXPECT_LT(last_push_end, 4.0);  // two windows and two 1 s pushes after t2 = 1 s
 }
 
 TYPED_TEST(TrackerTest, HoldRules) {

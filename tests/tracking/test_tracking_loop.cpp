@@ -1,6 +1,6 @@
 // The sampled-data loop on the CVODE plant: the hold rules open loop, the exact case with exact
-// angles, quantization and noise, and the mismatch grid of docs/tracking.md against the
-// targets (the moves x one-parameter mismatches; about 15 s).
+// angles, quantization and noise, the mismatch grid of docs/tracking.md against the targets
+// (the moves x one-parameter mismatches; about 15 s) and the hold's settling.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,9 +90,10 @@ struct GridCase {
 
 TEST(SampledLoop, MismatchGridMeetsTheTargets) {
   // 4096 counts, 1 kHz, 2 s hold. Asserted: |V| <= 15 V everywhere; at fc -10 % on the paper's
-  // move max |y - y*| <= 5e-3; the final offset <= 2e-3 rad wherever the mismatch is the motor's
-  // (fc, b); everywhere, no limit cycle (residual < 1e-2, offset < 3e-2). docs/tracking.md has
-  // the table, including where the offset and residual targets are not met.
+  // move max |y - y*| <= 5e-3; the final offset <= 2e-3 rad in every case (measured <= 1.3e-3,
+  // the hold's settling); the motor stuck over the last 0.5 s and the residual oscillation of
+  // the stuck link < 8e-3 (measured <= 5.6e-3; the residual target 1e-4 is not met: see
+  // docs/tracking.md).
   const GridCase cases[] = {{Field::none, 0}, {Field::fc, -0.2}, {Field::fc, -0.1}, {Field::fc, 0.1},
                             {Field::fc, 0.2}, {Field::b, -0.2},  {Field::b, 0.2},   {Field::Ks, -0.2},
                             {Field::Ks, 0.2}, {Field::JL, -0.2}, {Field::JL, 0.2},  {Field::m, -0.2},
@@ -104,14 +105,34 @@ TEST(SampledLoop, MismatchGridMeetsTheTargets) {
       const std::string what = std::string(mv.name) + " " + field_name(c.f) + " " + std::to_string(c.level);
       ASSERT_TRUE(r.ok) << what << ": " << r.error;
       EXPECT_LE(r.peak_voltage, 15.0) << what;
-      EXPECT_LT(r.residual, 1e-2) << what;
-      EXPECT_EQ(r.moving_late, 0) << what;  // the motor stays stuck over the last second: no hunting
-      EXPECT_LT(r.offset, 3e-2) << what;
-      if (c.f == Field::none || c.f == Field::fc || c.f == Field::b) { EXPECT_LE(r.offset, 2e-3) << what; }
+      EXPECT_LT(r.residual, 8e-3) << what;
+      EXPECT_EQ(r.moving_late, 0) << what;  // the motor stays stuck over the last 0.5 s: no hunting
+      EXPECT_LE(r.offset, 2e-3) << what;
       if (c.f == Field::fc && c.level == -0.1 && std::string(mv.name) == "paper") {
         EXPECT_LE(r.max_move_error, 5e-3) << what;
       }
     }
+}
+
+TEST(SampledLoop, SettlingRemovesTheStaticErrorOfALinkSideMismatch) {
+  // Ks and m 20 % off on the 1 rad move: a static error of y that the motor-side disturbance
+  // cannot explain. Frozen at t2 the loop leaves 1e-2 rad and more; the hold's settling drives
+  // the measured y to y2. Float and double controllers.
+  TrackSetup frozen, settled;
+  frozen.design.settle_corrections = 0;
+  for (const GridCase c : {GridCase{Field::Ks, -0.2}, GridCase{Field::m, 0.2}}) {
+    const Parameters<double> plant = mismatched(kNominal, c.f, c.level);
+    const TrackResult a = run_tracking(kTrackMoves[2], plant, frozen);
+    const TrackResult b = run_tracking(kTrackMoves[2], plant, settled);
+    const TrackResult f = run_tracking<float>(kTrackMoves[2], plant, settled);
+    ASSERT_TRUE(a.ok && b.ok && f.ok) << field_name(c.f);
+    EXPECT_GT(a.offset, 1e-2) << field_name(c.f);  // measured 2.1e-2, 1.3e-2
+    EXPECT_LE(b.offset, 2e-3) << field_name(c.f);
+    EXPECT_LE(f.offset, 2e-3) << field_name(c.f);
+    EXPECT_EQ(b.moving_late, 0);
+    EXPECT_EQ(f.moving_late, 0);
+    EXPECT_LE(f.peak_voltage, 15.0);
+  }
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ struct TrackResult {
   double offset{0};          ///< |mean(y) - y2| over the last 0.5 s
   double residual{0};        ///< half peak-to-peak of y over the last 0.5 s
   double peak_voltage{0};    ///< max |V| over the periods
-  int moving_late{0};        ///< output samples in the last 1 s with the motor not stuck (hunting)
+  int moving_late{0};        ///< output samples in the last 0.5 s with the motor not stuck (hunting)
   std::vector<double> t, y, y_ref, v;
 };
 
@@ -48,18 +48,35 @@ inline Parameters<double> mismatched(const Parameters<double>& p, Field f, doubl
   return q;
 }
 
-inline TrackResult run_tracking(const TrackMove& mv, const Parameters<double>& plant, const TrackSetup& su,
-                                const Parameters<double>& nominal = Parameters<double>::table1()) {
+template <class S>
+TrackerDesign<S> cast_design(const TrackerDesign<double>& d) {
+  TrackerDesign<S> o;
+  o.rate = S(d.rate);
+  for (std::size_t i = 0; i < 5; ++i) o.poles[i] = S(d.poles[i]);
+  o.counts_per_rev = S(d.counts_per_rev), o.disturbance_noise = S(d.disturbance_noise);
+  o.motor_noise = S(d.motor_noise), o.link_noise = S(d.link_noise), o.vmax = S(d.vmax);
+  o.deadzone = S(d.deadzone), o.settle_deadband = S(d.settle_deadband);
+  o.settle_corrections = d.settle_corrections, o.settle_start = S(d.settle_start);
+  o.settle_ramp = S(d.settle_ramp), o.settle_loop = S(d.settle_loop);
+  return o;
+}
+
+/// The loop with the controller (generator and tracker) in S; the measures in double.
+template <class S = double>
+TrackResult run_tracking(const TrackMove& mv, const Parameters<double>& plant, const TrackSetup& su,
+                         const Parameters<double>& nominal = Parameters<double>::table1()) {
   TrackResult res;
   Generatord gen;
-  if (!gen.plan_rest_to_rest(nominal, mv.y1, mv.y2, 0.0, mv.duration).ok()) {
+  Generator<S> gen_s;
+  if (!gen.plan_rest_to_rest(nominal, mv.y1, mv.y2, 0.0, mv.duration).ok() ||
+      !gen_s.plan_rest_to_rest(nominal.cast<S>(), S(mv.y1), S(mv.y2), S(0), S(mv.duration)).ok()) {
     res.error = "plan failed";
     return res;
   }
   TrackerDesign<double> design = su.design;
   design.rate = su.rate;
-  Tracker<double> tracker;
-  const TrackerResult tr = tracker.configure(gen.model(), design, mv.y2);
+  Tracker<S> tracker;
+  const TrackerResult tr = tracker.configure(gen_s.model(), cast_design<S>(design), S(mv.y2));
   if (tr != TrackerResult::Ok) {
     res.error = describe(tr);
     return res;
@@ -78,16 +95,18 @@ inline TrackResult run_tracking(const TrackMove& mv, const Parameters<double>& p
   so.solver.output_times = sim::sample_times(0.0, t_end, su.rate);
   std::vector<double> volts;
   auto controller = [&](std::uint64_t, double t_k, const sim::Encoders& m) {
-    TrackerOutput<double> out;
+    double v = 0;
     if (su.closed) {
-      track(gen, tracker, t_k, m.theta, m.alpha, out, su.rule);
+      TrackerOutput<S> out;
+      track(gen_s, tracker, S(t_k), S(m.theta), S(m.alpha), out, su.rule);
+      v = double(out.voltage);
     } else {
       Sample<double> s{};
       sample_hold(gen, t_k, T, s, su.rule);
-      out.voltage = s.x.voltage;
+      v = s.x.voltage;
     }
-    volts.push_back(out.voltage);
-    return out.voltage;
+    volts.push_back(v);
+    return v;
   };
   const sim::Simulation r = sim::simulate_sampled(plant, controller, x0, 0.0, t_end, so);
   if (!r.ok()) {
@@ -106,7 +125,7 @@ inline TrackResult run_tracking(const TrackMove& mv, const Parameters<double>& p
     res.v.push_back(s.input);
     res.max_error = std::max(res.max_error, err);
     if (s.t <= mv.duration) res.max_move_error = std::max(res.max_move_error, err);
-    if (s.t >= t_end - 1.0 - 1e-9 && s.mode != sim::FrictionMode::Stuck) ++res.moving_late;
+    if (s.t >= t_end - 0.5 - 1e-9 && s.mode != sim::FrictionMode::Stuck) ++res.moving_late;
     if (s.t >= t_end - 0.5 - 1e-9) { lo = std::min(lo, y), hi = std::max(hi, y), sum += y, ++n; }
   }
   for (double v : volts) res.peak_voltage = std::max(res.peak_voltage, std::fabs(v));
