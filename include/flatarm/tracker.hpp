@@ -73,10 +73,13 @@ struct TrackerDesign {
   /// ... and ramps at this rate [V/s] until the motor is seen to move (one count), then holds
   /// the voltage: the motor creeps at about Kg Km/(Rm (b + Kg^2 Km^2/Rm)) rad/s per volt past
   /// its breakaway (no Stribeck drop: static = kinetic friction).
-  Scalar settle_ramp{Scalar(20)};
+  Scalar settle_ramp{Scalar(50)};
+  /// A correction the way the motor last broke loose (at the end of the move, or an earlier
+  /// correction) starts at this fraction of that breakaway voltage instead.
+  Scalar settle_preload{Scalar(0.9)};
   /// Once loose, the motor follows a ramp to the goal lasting one link period (the jerks at its
   /// two ends cancel in the link), by a PI loop on the motor angle with both poles here [rad/s].
-  Scalar settle_loop{Scalar(40)};
+  Scalar settle_loop{Scalar(25)};
 };
 
 /// The gains the controller runs with: designed by design_tracker(), or set by hand.
@@ -102,12 +105,13 @@ struct TrackerGains {
   Scalar b{};                       ///< [rad/(s^4 V)]
   Mat<1, 4> kz{Mat<1, 4>::Zero()};  ///< V per unit of z~
   // Hold settling (TrackerDesign::settle_*); settle_window 0: off.
-  int settle_window{};              ///< samples in one period of the link with the motor stuck
+  int settle_window{};              ///< samples in 1.15 periods of the link with the motor stuck
   int settle_corrections{};         ///< corrections allowed after t2
   Scalar settle_deadband{};         ///< [rad] of y
   Scalar settle_count{};            ///< one encoder count [rad]
   Scalar settle_theta_per_y{};      ///< motor angle that moves the stuck link's rest y by 1 rad
   Scalar settle_start{};            ///< [V] past the holding voltage
+  Scalar settle_preload{};          ///< fraction of a breakaway voltage seen
   Scalar settle_ramp{};             ///< [V/s]
   Scalar settle_link_period{};      ///< 2 pi/w of the link with the motor stuck [s]
   Scalar settle_speed{};            ///< motor speed per volt past breakaway [rad/(s V)]
@@ -207,6 +211,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     dd.settle_corrections = d.settle_corrections;
     dd.settle_start = double(d.settle_start);
     dd.settle_ramp = double(d.settle_ramp);
+    dd.settle_preload = double(d.settle_preload);
     dd.settle_loop = double(d.settle_loop);
     TrackerGains<double> gd;
     const TrackerResult r = design_tracker(detail::cast_model<double>(md), dd, double(y_lin), gd);
@@ -224,6 +229,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.settle_deadband = Scalar(gd.settle_deadband), g.settle_count = Scalar(gd.settle_count);
     g.settle_theta_per_y = Scalar(gd.settle_theta_per_y);
     g.settle_start = Scalar(gd.settle_start), g.settle_ramp = Scalar(gd.settle_ramp);
+    g.settle_preload = Scalar(gd.settle_preload);
     g.settle_link_period = Scalar(gd.settle_link_period);
     g.settle_speed = Scalar(gd.settle_speed), g.settle_kp = Scalar(gd.settle_kp),
     g.settle_ki = Scalar(gd.settle_ki);
@@ -329,6 +335,7 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.settle_theta_per_y = (md.Ks - c) / md.Ks;
     g.settle_start = d.settle_start * md.fc * md.volts_per_nm;
     g.settle_ramp = d.settle_ramp;
+    g.settle_preload = d.settle_preload;
     // Sliding, the motor is a velocity source: speed = gv (V - V_breakaway)/Bm (time constant
     // Jh/Bm, 7 ms). The creep's PI loop on the motor angle puts both poles at settle_loop.
     g.settle_speed = gv / Bm;
@@ -413,6 +420,11 @@ class Tracker {
     Scalar v = out.feedforward + dv;
     out.saturated = false;
     bool creeping = false;
+    if (moving && out.measured) {
+      // The voltage that kept the motor sliding at the end of the move: its breakaway that way.
+      settle_.v_last = v;
+      settle_.v_last_sign = hold.x.theta_dot >= Scalar(0) ? Scalar(1) : Scalar(-1);
+    }
     if (hold.phase == Phase::After && out.measured && g.settle_window > 0)
       creeping = settle(theta - theta_ref, alpha - alpha_ref, out.feedforward, v);
     if (v > g.vmax) v = g.vmax, out.saturated = true;
@@ -452,6 +464,8 @@ class Tracker {
     Settle& st = settle_;
     const Scalar half = Scalar(0.5) * g.settle_count;
     if (st.stage == Settle::Done) return false;
+    if (st.stage == Settle::Averaging && st.n == 0 && st.corrections == 0 && st.learned_sign == Scalar(0))
+      st.learned = st.v_last_sign * (st.v_last - ff), st.learned_sign = st.v_last_sign;
     if (st.stage == Settle::Averaging) {
       // A stuck motor's reading is a count, up to half a count off; where a correction stopped it
       // is known better: at the edge of the count it had just entered.
@@ -469,10 +483,27 @@ class Tracker {
       st.goal = mean_theta - g.settle_theta_per_y * mean_y;
       st.from = mean_theta;
       st.sign = mean_y > Scalar(0) ? Scalar(-1) : Scalar(1);
-      st.push = g.settle_start;
+      // Start short of the breakaway: a fraction of the one seen that way last (at the end of the
+      // move or of a correction), else of the model's Coulomb voltage.
+      st.push = st.learned > Scalar(0) && st.sign * st.learned_sign > Scalar(0)
+                    ? g.settle_preload * st.learned
+                    : g.settle_start;
+      st.time = Scalar(0);
+      st.stage = Settle::Waiting;
+      ++st.corrections;
+    }
+    if (st.stage == Settle::Waiting) {
+      // The breakaway is close to a step of the stuck link's rest: it leaves the least
+      // oscillation when the link is at its turning point on the side the rest moves to. Wait
+      // (preloaded) for the measured y to get within half a count of it, at most a link period.
+      const Scalar y = th + al, turn = st.sign > Scalar(0) ? st.y_max : st.y_min;
+      st.time += g.period;
+      if (st.sign * (y - turn) < -half && st.time < g.settle_link_period) {
+        v = ff + st.sign * st.push;
+        return true;
+      }
       st.time = Scalar(0);
       st.stage = Settle::Ramping;
-      ++st.corrections;
     }
     // Ramping or Creeping: stop at the goal's count (or after a second without getting there).
     // Arrived: the reading reached the count whose entering edge is the nearest to the goal.
@@ -494,6 +525,7 @@ class Tracker {
         // the breakaway voltage then, half of it is kept.
         const Scalar t = std::sqrt(g.settle_count / (g.settle_speed * g.settle_ramp));
         st.push -= Scalar(0.5) * g.settle_ramp * t;
+        st.learned = st.push, st.learned_sign = st.sign;
         // One link period from here to the goal: the link's responses to the start and the end
         // of a constant speed cancel (for the model's link).
         st.speed = std::fabs(st.goal - st.from) / g.settle_link_period;
@@ -518,12 +550,13 @@ class Tracker {
   }
 
   struct Settle {
-    enum Stage : std::uint8_t { Averaging, Ramping, Creeping, Done };
+    enum Stage : std::uint8_t { Averaging, Waiting, Ramping, Creeping, Done };
     Stage stage{Averaging};
     int n{};            ///< samples in the average so far
     int corrections{};  ///< corrections started
     Scalar y_max{}, y_min{};
     Scalar goal{}, from{}, sign{}, push{}, time{}, speed{}, ramp_time{};
+    Scalar learned{}, learned_sign{}, v_last{}, v_last_sign{};
     bool edge_valid{false};       ///< the motor stopped just past a count's edge ...
     Scalar edge_count{}, edge{};  ///< ... reading edge_count, at the edge
   };

@@ -271,8 +271,9 @@ TYPED_TEST(TrackerTest, SettlingWindowIsALinkPeriodWithMargin) {
 
 TYPED_TEST(TrackerTest, SettlingIsBoundedWhenTheMotorNeverMoves) {
   // After t2 the encoders read the motor 3 counts behind the plan and never moving. The hold
-  // waits one window, then pushes forward from settle_start of the Coulomb voltage, gives up
-  // after a second, tries once more, and then holds for good: settle_corrections pushes.
+  // waits one window, then pushes forward from settle_preload of the voltage past the hold that
+  // kept the motor sliding at the end of the move, gives up after a second, tries once more, and
+  // then holds for good: settle_corrections pushes.
   using S = TypeParam;
   const Parameters<double> p = Parameters<double>::table1();
   Generator<S> gen;
@@ -285,7 +286,7 @@ TYPED_TEST(TrackerTest, SettlingIsBoundedWhenTheMotorNeverMoves) {
   gen.sample(S(1), end);
   int pushes = 0, first_push = -1;
   bool pushing = false;
-  double first = 0, last_push_end = 0;
+  double first = 0, last_push_end = 0, sliding = 0, hold = 0;
   for (int k = 0; k < 7000; ++k) {
     const S tk = S(k) * S(1e-3);
     Sample<S> at{};
@@ -294,6 +295,8 @@ TYPED_TEST(TrackerTest, SettlingIsBoundedWhenTheMotorNeverMoves) {
     TrackerOutput<S> out;
     track(gen, t, tk, after ? end.x.theta - S(3 * q) : at.x.theta, after ? end.x.alpha : at.x.alpha, out);
     const double push = double(out.voltage - out.feedforward);
+    if (k == 999) sliding = double(out.voltage);  // the last period of the move
+    if (k == 1000) hold = double(out.feedforward);
     ASSERT_GT(push, after ? -2.0 : -1e-2) << "t = " << tk;  // never backwards
     if (!pushing && push > 3) {
       if (pushes == 0) first_push = k, first = push;
@@ -305,9 +308,12 @@ TYPED_TEST(TrackerTest, SettlingIsBoundedWhenTheMotorNeverMoves) {
   EXPECT_EQ(pushes, d.settle_corrections);
   // One window after t2: the hold sample of k = 1000 is the first past t2 (its midpoint is).
   EXPECT_EQ(first_push, 1000 + t.gains().settle_window - 1);
-  EXPECT_NEAR(first, double(d.settle_start) * coulomb + double(d.settle_ramp) * 1e-3, 1e-3);
+  // The first push is the preload (waiting for the link's turning point), the ramp follows.
+  EXPECT_NEAR(first, double(d.settle_preload) * (sliding - hold), 1e-3);
+  EXPECT_NEAR(sliding - hold, coulomb, 0.5);  // the Coulomb voltage, give or take the deceleration
   EXPECT_FALSE(pushing);
-  EXPECT_LT(last_push_end, 4.0);  // two windows and two 1 s pushes after t2 = 1 s
+  // After t2 = 1 s: two windows, two waits of at most a link period, two 1 s pushes.
+  EXPECT_LT(last_push_end, 1 + 2 * (1.15 * double(t.gains().settle_link_period) + 1 + 0.36));
 }
 
 TYPED_TEST(TrackerTest, HoldRules) {

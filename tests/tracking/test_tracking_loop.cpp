@@ -90,9 +90,9 @@ struct GridCase {
 
 TEST(SampledLoop, MismatchGridMeetsTheTargets) {
   // 4096 counts, 1 kHz, 2 s hold. Asserted: |V| <= 15 V everywhere; at fc -10 % on the paper's
-  // move max |y - y*| <= 5e-3; the final offset <= 2e-3 rad in every case (measured <= 1.3e-3,
+  // move max |y - y*| <= 5e-3; the final offset <= 2e-3 rad in every case (measured <= 1.4e-3,
   // the hold's settling); the motor stuck over the last 0.5 s and the residual oscillation of
-  // the stuck link < 8e-3 (measured <= 5.6e-3; the residual target 1e-4 is not met: see
+  // the stuck link < 8e-3 (measured <= 5.1e-3; the residual target 1e-4 is not met: see
   // docs/tracking.md).
   const GridCase cases[] = {{Field::none, 0}, {Field::fc, -0.2}, {Field::fc, -0.1}, {Field::fc, 0.1},
                             {Field::fc, 0.2}, {Field::b, -0.2},  {Field::b, 0.2},   {Field::Ks, -0.2},

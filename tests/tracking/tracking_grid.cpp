@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   if (const char* p = std::getenv("SETTLE_START")) su.design.settle_start = std::atof(p);
   if (const char* p = std::getenv("SETTLE_RAMP")) su.design.settle_ramp = std::atof(p);
   if (const char* p = std::getenv("SETTLE_LOOP")) su.design.settle_loop = std::atof(p);
+  if (const char* p = std::getenv("SETTLE_PRELOAD")) su.design.settle_preload = std::atof(p);
   const Parameters<double> nom = Parameters<double>::table1();
   const Field fields[] = {Field::none, Field::fc, Field::b, Field::Ks, Field::JL, Field::m};
   const double levels[] = {-0.2, -0.1, 0.1, 0.2};

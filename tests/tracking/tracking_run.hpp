@@ -58,6 +58,7 @@ TrackerDesign<S> cast_design(const TrackerDesign<double>& d) {
   o.deadzone = S(d.deadzone), o.settle_deadband = S(d.settle_deadband);
   o.settle_corrections = d.settle_corrections, o.settle_start = S(d.settle_start);
   o.settle_ramp = S(d.settle_ramp), o.settle_loop = S(d.settle_loop);
+  o.settle_preload = S(d.settle_preload);
   return o;
 }
 
