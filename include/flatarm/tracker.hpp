@@ -24,6 +24,10 @@
 ///    disturbance estimate and the integral are frozen: static friction holds the motor there,
 ///    and an estimator or integrator that kept integrating against it would break the motor
 ///    loose, overshoot and stick again (hunting).
+///  - After t2 (with encoders) the hold settles: the stuck link's rest y, the middle of the
+///    measured y's range over a link period, is driven to y2 by creeping the motor, whatever
+///    the static error's cause (friction, or a link-side Ks or m mismatch the motor-side d cannot
+///    explain); at most TrackerDesign::settle_corrections times, then frozen for good.
 ///  - An innovation smaller than half an encoder count is no evidence of an error (the
 ///    prediction rounds to the count read): the filter ignores that part, so that with the exact
 ///    model the quantized loop outputs the feed-forward unchanged.

@@ -33,7 +33,8 @@ typedef enum flatarm_tracker_result {
   FLATARM_TRACKER_NULL_ARGUMENT = 100
 } flatarm_tracker_result;
 
-/* Mirrors flatarm::TrackerDesign (units there). */
+/* Mirrors flatarm::TrackerDesign (units there); the fields not here (the filter's dead zone, the
+ * hold's settling) take TrackerDesign's defaults. */
 typedef struct flatarm_tracker_design_f {
   float rate;              /* control rate [Hz] */
   float poles[5];          /* closed-loop poles of the y error, s = -poles[i] [rad/s] */
