@@ -477,8 +477,10 @@ class Tracker {
       const Scalar y = th_best + al;
       if (st.n == 0 || y > st.y_max) st.y_max = y;
       if (st.n == 0 || y < st.y_min) st.y_min = y;
+      st.sum_theta = (st.n == 0 ? Scalar(0) : st.sum_theta) + th_best;
       if (++st.n < g.settle_window) return false;
-      const Scalar mean_y = Scalar(0.5) * (st.y_max + st.y_min), mean_theta = th_best;
+      // The motor's mean: its count without noise, finer than a count with it.
+      const Scalar mean_y = Scalar(0.5) * (st.y_max + st.y_min), mean_theta = st.sum_theta / Scalar(st.n);
       st.n = 0;
       if (!(std::fabs(mean_y) > g.settle_deadband) || st.corrections >= g.settle_corrections) {
         st.stage = Settle::Done;
@@ -558,7 +560,7 @@ class Tracker {
     Stage stage{Averaging};
     int n{};            ///< samples in the average so far
     int corrections{};  ///< corrections started
-    Scalar y_max{}, y_min{};
+    Scalar y_max{}, y_min{}, sum_theta{};
     Scalar goal{}, from{}, sign{}, push{}, time{}, speed{}, ramp_time{};
     Scalar learned{}, learned_sign{}, v_last{}, v_last_sign{};
     bool edge_valid{false};       ///< the motor stopped just past a count's edge ...

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   if (const char* p = std::getenv("LNOISE")) su.design.link_noise = std::atof(p);
   if (const char* p = std::getenv("OPEN")) su.closed = std::atoi(p) == 0;
   if (const char* p = std::getenv("RULE")) su.rule = static_cast<HoldRule>(std::atoi(p));
+  if (const char* p = std::getenv("NOISE")) su.noise = std::atof(p);
   if (const char* p = std::getenv("SETTLE_DEADBAND")) su.design.settle_deadband = std::atof(p);
   if (const char* p = std::getenv("SETTLE_CORRECTIONS")) su.design.settle_corrections = std::atoi(p);
   if (const char* p = std::getenv("SETTLE_START")) su.design.settle_start = std::atof(p);
