@@ -24,6 +24,10 @@
 ///    disturbance estimate and the integral are frozen: static friction holds the motor there,
 ///    and an estimator or integrator that kept integrating against it would break the motor
 ///    loose, overshoot and stick again (hunting).
+///  - After t2 (with encoders) the hold settles: the stuck link's rest y, the middle of the
+///    measured y's range over a link period, is driven to y2 by creeping the motor, whatever
+///    the static error's cause (friction, or a link-side Ks or m mismatch the motor-side d cannot
+///    explain); at most TrackerDesign::settle_corrections times, then frozen for good.
 ///  - An innovation smaller than half an encoder count is no evidence of an error (the
 ///    prediction rounds to the count read): the filter ignores that part, so that with the exact
 ///    model the quantized loop outputs the feed-forward unchanged.
@@ -61,6 +65,25 @@ struct TrackerDesign {
   /// Innovations below this fraction of a count are ignored (0.5: a prediction that rounds to
   /// the count read learns nothing from it). Unused with counts_per_rev = 0.
   Scalar deadzone{Scalar(0.5)};
+  /// Hold settling (after t2, counts_per_rev > 0): when the mean of the measured y over one
+  /// link period is off y2 by more than this many counts, the motor is crept to the count that
+  /// cancels it. 0 turns settling off.
+  Scalar settle_deadband{Scalar(0.75)};
+  /// At most this many corrections after t2; then the hold is frozen for good (no hunting).
+  int settle_corrections{2};
+  /// A correction starts at this fraction of the model's Coulomb voltage fc Rm/(Kg Km) past the
+  /// holding voltage (just short of breaking the motor loose) ...
+  Scalar settle_start{Scalar(0.7)};
+  /// ... and ramps at this rate [V/s] until the motor is seen to move (one count), then holds
+  /// the voltage: the motor creeps at about Kg Km/(Rm (b + Kg^2 Km^2/Rm)) rad/s per volt past
+  /// its breakaway (no Stribeck drop: static = kinetic friction).
+  Scalar settle_ramp{Scalar(50)};
+  /// A correction the way the motor last broke loose (at the end of the move, or an earlier
+  /// correction) starts at this fraction of that breakaway voltage instead.
+  Scalar settle_preload{Scalar(0.9)};
+  /// Once loose, the motor follows a ramp to the goal lasting one link period (the jerks at its
+  /// two ends cancel in the link), by a PI loop on the motor angle with both poles here [rad/s].
+  Scalar settle_loop{Scalar(25)};
 };
 
 /// The gains the controller runs with: designed by design_tracker(), or set by hand.
@@ -85,6 +108,18 @@ struct TrackerGains {
   Mat<1, 4> a{Mat<1, 4>::Zero()};   ///< e'''' = a . z~ + b dV
   Scalar b{};                       ///< [rad/(s^4 V)]
   Mat<1, 4> kz{Mat<1, 4>::Zero()};  ///< V per unit of z~
+  // Hold settling (TrackerDesign::settle_*); settle_window 0: off.
+  int settle_window{};              ///< samples in 1.15 periods of the link with the motor stuck
+  int settle_corrections{};         ///< corrections allowed after t2
+  Scalar settle_deadband{};         ///< [rad] of y
+  Scalar settle_count{};            ///< one encoder count [rad]
+  Scalar settle_theta_per_y{};      ///< motor angle that moves the stuck link's rest y by 1 rad
+  Scalar settle_start{};            ///< [V] past the holding voltage
+  Scalar settle_preload{};          ///< fraction of a breakaway voltage seen
+  Scalar settle_ramp{};             ///< [V/s]
+  Scalar settle_link_period{};      ///< 2 pi/w of the link with the motor stuck [s]
+  Scalar settle_speed{};            ///< motor speed per volt past breakaway [rad/(s V)]
+  Scalar settle_kp{}, settle_ki{};  ///< the creep's position loop [V/rad], [V/(rad s)]
 };
 
 enum class TrackerResult : std::uint8_t {
@@ -158,7 +193,10 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
   bool ok = detail::finite_positive(d.rate) && detail::finite_positive(d.disturbance_noise) &&
             detail::finite_positive(d.motor_noise) && detail::finite_positive(d.link_noise) &&
             detail::finite_positive(d.vmax) && std::isfinite(d.deadzone) && d.deadzone >= Scalar(0) &&
-            std::isfinite(d.counts_per_rev) && d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin);
+            std::isfinite(d.counts_per_rev) && d.counts_per_rev >= Scalar(0) && std::isfinite(y_lin) &&
+            std::isfinite(d.settle_deadband) && d.settle_deadband >= Scalar(0) && d.settle_corrections >= 0 &&
+            std::isfinite(d.settle_start) && d.settle_start >= Scalar(0) &&
+            detail::finite_positive(d.settle_ramp) && detail::finite_positive(d.settle_loop);
   for (Scalar p : d.poles) ok = ok && detail::finite_positive(p);
   if (!ok) return TrackerResult::InvalidDesign;
   if constexpr (!std::is_same_v<Scalar, double>) {
@@ -173,6 +211,12 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     dd.link_noise = double(d.link_noise);
     dd.vmax = double(d.vmax);
     dd.deadzone = double(d.deadzone);
+    dd.settle_deadband = double(d.settle_deadband);
+    dd.settle_corrections = d.settle_corrections;
+    dd.settle_start = double(d.settle_start);
+    dd.settle_ramp = double(d.settle_ramp);
+    dd.settle_preload = double(d.settle_preload);
+    dd.settle_loop = double(d.settle_loop);
     TrackerGains<double> gd;
     const TrackerResult r = design_tracker(detail::cast_model<double>(md), dd, double(y_lin), gd);
     if (r != TrackerResult::Ok) return r;
@@ -185,6 +229,14 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.kz = gd.kz.template cast<Scalar>();
     g.ki = Scalar(gd.ki), g.kd = Scalar(gd.kd), g.period = Scalar(gd.period), g.vmax = Scalar(gd.vmax);
     g.deadzone = Scalar(gd.deadzone), g.b = Scalar(gd.b);
+    g.settle_window = gd.settle_window, g.settle_corrections = gd.settle_corrections;
+    g.settle_deadband = Scalar(gd.settle_deadband), g.settle_count = Scalar(gd.settle_count);
+    g.settle_theta_per_y = Scalar(gd.settle_theta_per_y);
+    g.settle_start = Scalar(gd.settle_start), g.settle_ramp = Scalar(gd.settle_ramp);
+    g.settle_preload = Scalar(gd.settle_preload);
+    g.settle_link_period = Scalar(gd.settle_link_period);
+    g.settle_speed = Scalar(gd.settle_speed), g.settle_kp = Scalar(gd.settle_kp),
+    g.settle_ki = Scalar(gd.settle_ki);
     out = g;
     return r;
   } else {
@@ -272,6 +324,27 @@ TrackerResult design_tracker(const Model<Scalar>& md, const TrackerDesign<Scalar
     g.period = T;
     g.vmax = d.vmax;
     g.deadzone = d.counts_per_rev > Scalar(0) ? d.deadzone * q : Scalar(0);
+    // Settling: with the motor stuck the link is an undamped oscillator, JL y'' = c y - Ks (y - theta),
+    // at w = sqrt((Ks - c)/JL) about y = Ks theta/(Ks - c): the mean over one period is its rest.
+    const Scalar w_link = std::sqrt((md.Ks - c) * iJL);
+    if (d.counts_per_rev > Scalar(0) && d.settle_deadband > Scalar(0) && d.settle_corrections > 0 &&
+        std::isfinite(w_link) && w_link > Scalar(0)) {
+      const Scalar n = std::round(Scalar(1.15) * Scalar(6.283185307179586477) / (w_link * T));
+      g.settle_window = n >= Scalar(1) && n < Scalar(1e6) ? static_cast<int>(n) : 0;
+    }
+    g.settle_link_period = Scalar(6.283185307179586477) / w_link;
+    g.settle_corrections = d.settle_corrections;
+    g.settle_deadband = d.settle_deadband * q;
+    g.settle_count = q;
+    g.settle_theta_per_y = (md.Ks - c) / md.Ks;
+    g.settle_start = d.settle_start * md.fc * md.volts_per_nm;
+    g.settle_ramp = d.settle_ramp;
+    g.settle_preload = d.settle_preload;
+    // Sliding, the motor is a velocity source: speed = gv (V - V_breakaway)/Bm (time constant
+    // Jh/Bm, 7 ms). The creep's PI loop on the motor angle puts both poles at settle_loop.
+    g.settle_speed = gv / Bm;
+    g.settle_kp = Scalar(2) * d.settle_loop / g.settle_speed;
+    g.settle_ki = d.settle_loop * d.settle_loop / g.settle_speed;
     out = g;
     return TrackerResult::Ok;
   }
@@ -319,6 +392,7 @@ class Tracker {
   void reset() noexcept {
     x_.setZero();
     integral_ = Scalar(0);
+    settle_ = Settle{};
   }
 
   /// One cycle at t_k: encoder angles theta, alpha at t_k and the plan's hold sample for
@@ -349,6 +423,14 @@ class Tracker {
     if (!out.measured) dv = Scalar(0);
     Scalar v = out.feedforward + dv;
     out.saturated = false;
+    bool creeping = false;
+    if (moving && out.measured) {
+      // The voltage that kept the motor sliding at the end of the move: its breakaway that way.
+      settle_.v_last = v;
+      settle_.v_last_sign = hold.x.theta_dot >= Scalar(0) ? Scalar(1) : Scalar(-1);
+    }
+    if (hold.phase == Phase::After && out.measured && g.settle_window > 0)
+      creeping = settle(theta - theta_ref, alpha - alpha_ref, out.feedforward, v);
     if (v > g.vmax) v = g.vmax, out.saturated = true;
     if (v < -g.vmax) v = -g.vmax, out.saturated = true;
     if (!std::isfinite(v)) v = Scalar(0);
@@ -363,16 +445,132 @@ class Tracker {
     out.feedback = applied;
     out.error = e;
     out.disturbance = x_(4);
-    // Predict to t_k + T with the voltage actually applied.
-    if (out.measured && std::isfinite(applied)) x_ = g.Phi * x_ + g.Gamma * applied;
+    // Predict to t_k + T with the voltage actually applied. Not while a settling correction
+    // drives the motor against static friction, which the error model does not have: settle()
+    // restarts the filter from the encoders when the correction ends.
+    if (out.measured && std::isfinite(applied) && !creeping) x_ = g.Phi * x_ + g.Gamma * applied;
   }
 
  private:
   static Scalar dead(Scalar r, Scalar w) noexcept { return r > w ? r - w : (r < -w ? r + w : Scalar(0)); }
 
+  /// Hold settling after t2, from the measured errors of theta and alpha (quantized). The
+  /// frozen hold leaves the motor stuck wherever the move ended: a static error of y, whatever
+  /// its cause (friction, or a link-side mismatch in Ks or m that the motor-side disturbance
+  /// cannot explain). Averaging the measured y over one link period gives the stuck link's rest
+  /// y (the undamped oscillation averages out); when it is outside the deadband, the motor is
+  /// crept to the count that moves it to y2: the voltage jumps to just short of breakaway,
+  /// ramps until the motor is seen to move, then holds, and falls back to the hold when the
+  /// motor angle reaches the goal. At most settle_corrections times, then frozen for good.
+  /// Returns true while a correction overrides v.
+  bool settle(Scalar th, Scalar al, Scalar ff, Scalar& v) noexcept {
+    const TrackerGains<Scalar>& g = gains_;
+    Settle& st = settle_;
+    const Scalar half = Scalar(0.5) * g.settle_count;
+    if (st.stage == Settle::Done) return false;
+    if (st.stage == Settle::Averaging && st.n == 0 && st.corrections == 0 && st.learned_sign == Scalar(0))
+      st.learned = st.v_last_sign * (st.v_last - ff), st.learned_sign = st.v_last_sign;
+    if (st.stage == Settle::Averaging) {
+      // A stuck motor's reading is a count, up to half a count off; where a correction stopped it
+      // is known better: at the edge of the count it had just entered.
+      const Scalar th_best = st.edge_valid && th == st.edge_count ? st.edge : th;
+      const Scalar y = th_best + al;
+      if (st.n == 0 || y > st.y_max) st.y_max = y;
+      if (st.n == 0 || y < st.y_min) st.y_min = y;
+      st.sum_theta = (st.n == 0 ? Scalar(0) : st.sum_theta) + th_best;
+      if (++st.n < g.settle_window) return false;
+      // The motor's mean: its count without noise, finer than a count with it.
+      const Scalar mean_y = Scalar(0.5) * (st.y_max + st.y_min), mean_theta = st.sum_theta / Scalar(st.n);
+      st.n = 0;
+      if (!(std::fabs(mean_y) > g.settle_deadband) || st.corrections >= g.settle_corrections) {
+        st.stage = Settle::Done;
+        return false;
+      }
+      st.goal = mean_theta - g.settle_theta_per_y * mean_y;
+      st.from = mean_theta;
+      st.sign = mean_y > Scalar(0) ? Scalar(-1) : Scalar(1);
+      // Start short of the breakaway: a fraction of the one seen that way last (at the end of the
+      // move or of a correction), else of the model's Coulomb voltage.
+      st.push = st.learned > Scalar(0) && st.sign * st.learned_sign > Scalar(0)
+                    ? g.settle_preload * st.learned
+                    : g.settle_start;
+      st.time = Scalar(0);
+      st.stage = Settle::Waiting;
+      ++st.corrections;
+    }
+    if (st.stage == Settle::Waiting) {
+      // The breakaway is close to a step of the stuck link's rest: it leaves the least
+      // oscillation when the link is at its turning point on the side the rest moves to. Wait
+      // (preloaded) for the measured y to get within half a count of it, at most a link period.
+      const Scalar y = th + al, turn = st.sign > Scalar(0) ? st.y_max : st.y_min;
+      st.time += g.period;
+      if (st.sign * (y - turn) < -half && st.time < g.settle_link_period) {
+        v = ff + st.sign * st.push;
+        return true;
+      }
+      st.time = Scalar(0);
+      st.stage = Settle::Ramping;
+    }
+    // Ramping or Creeping: stop at the goal's count (or after a second without getting there).
+    // Arrived: the reading reached the count whose entering edge is the nearest to the goal.
+    const bool arrived = st.sign * (th - st.goal) >= Scalar(0);
+    st.time += g.period;
+    if (arrived || st.time > Scalar(1)) {
+      st.stage = Settle::Averaging;
+      st.edge_valid = arrived;
+      st.edge_count = th;
+      st.edge = th - st.sign * half;
+      // Restart the filter from the encoders: the arm is (nearly) at rest again.
+      x_(0) = th, x_(1) = Scalar(0), x_(2) = al, x_(3) = Scalar(0);
+      return false;
+    }
+    if (st.stage == Settle::Ramping) {
+      if (st.sign * (th - st.from) >= half) {
+        // Loose, and at the edge of the next count: it broke away about t ago, t the time a
+        // speed growing at settle_speed r takes to cover half a count; the ramp was r t past
+        // the breakaway voltage then, half of it is kept.
+        const Scalar t = std::sqrt(g.settle_count / (g.settle_speed * g.settle_ramp));
+        st.push -= Scalar(0.5) * g.settle_ramp * t;
+        st.learned = st.push, st.learned_sign = st.sign;
+        // One link period from here to the goal: the link's responses to the start and the end
+        // of a constant speed cancel (for the model's link).
+        st.speed = std::fabs(st.goal - st.from) / g.settle_link_period;
+        st.from += st.sign * half;
+        st.ramp_time = Scalar(0);
+        st.stage = Settle::Creeping;
+      } else {
+        st.push += g.settle_ramp * g.period;
+        v = ff + st.sign * st.push;
+        return true;
+      }
+    }
+    // Creeping: a PI loop on the motor angle along the ramp to the goal, on top of the
+    // breakaway voltage (the integral corrects its estimate).
+    st.ramp_time += g.period;
+    Scalar ref = st.from + st.sign * st.speed * st.ramp_time;
+    if (st.sign * (ref - st.goal) > Scalar(0)) ref = st.goal;
+    const Scalar err = st.sign * (ref - th);
+    st.push += g.settle_ki * g.period * err;
+    v = ff + st.sign * (st.push + st.speed / g.settle_speed + g.settle_kp * err);
+    return true;
+  }
+
+  struct Settle {
+    enum Stage : std::uint8_t { Averaging, Waiting, Ramping, Creeping, Done };
+    Stage stage{Averaging};
+    int n{};            ///< samples in the average so far
+    int corrections{};  ///< corrections started
+    Scalar y_max{}, y_min{}, sum_theta{};
+    Scalar goal{}, from{}, sign{}, push{}, time{}, speed{}, ramp_time{};
+    Scalar learned{}, learned_sign{}, v_last{}, v_last_sign{};
+    bool edge_valid{false};       ///< the motor stopped just past a count's edge ...
+    Scalar edge_count{}, edge{};  ///< ... reading edge_count, at the edge
+  };
+
   TrackerGains<Scalar> gains_{};
   typename TrackerGains<Scalar>::Vector5 x_{TrackerGains<Scalar>::Vector5::Zero()};
   Scalar integral_{};
+  Settle settle_{};
 };
 
 /// One cycle of generator + controller: the hold sample of `ff` over [t_k, t_k + T) and the
