@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -32,6 +33,12 @@ constexpr double kSlideRate = 0.1;       // |theta'| above which the motor is sl
 constexpr double kMinAlphaRange = 2e-3;  // alpha must move more than this [rad] (~1.3 counts)
 constexpr double kMaxRelativeError = 0.5;
 constexpr int kIvPasses = 2;
+/// Slides: the modulating function's support starts and ends this far (in sigma) inside a run
+/// of sliding rows; the filtered data blur a stick over about 2 sigma, the simulation's stick
+/// times are exact for the simulated plant.
+constexpr double kSlideMarginData = 3.0;
+constexpr double kSlideMarginSim = 0.5;
+constexpr double kSlideMin = 0.02;  // shortest support used [s]
 
 std::string fmt(double v) {
   char buf[32];
@@ -127,6 +134,50 @@ Filtered filter(const Recording& r, double sigma) {
     f.V.push_back(V);
   }
   return f;
+}
+
+/// A stretch of samples over which the motor slides one way.
+struct Slide {
+  double ta, tb;  // the modulating function's support
+  int dir;
+};
+
+/// The motor equation integrated against a modulating function w over one slide: w is
+/// (1 - x^2)^4 on [ta, tb] (x from -1 to 1), scaled to unit integral; it and its first three
+/// derivatives vanish at both ends, so integration by parts leaves no boundary terms and
+/// int w theta'' = int w'' theta, int w theta' = -int w' theta. The Coulomb torque is fc s
+/// exactly, and a support as long as the slide averages far more quantization than the 4 ms
+/// filter does. `noise` collects the sums that give the row's quantization noise.
+struct SlideRow {
+  double th2, th1, al, V;
+  double s22, s12, s11, s00;
+};
+
+SlideRow slide_row(const Recording& r, const Slide& sl) {
+  const double c = 0.5 * (sl.ta + sl.tb), H = 0.5 * (sl.tb - sl.ta), norm = 1 / (H * 256.0 / 315.0);
+  auto W = [&](double t) {  // antiderivative of w from ta
+    const double x = std::clamp((t - c) / H, -1.0, 1.0), x2 = x * x;
+    const double P = x * (1 + x2 * (-4.0 / 3 + x2 * (6.0 / 5 + x2 * (-4.0 / 7 + x2 / 9))));
+    return (P + 128.0 / 315.0) * H * norm;
+  };
+  SlideRow o{};
+  const auto first = static_cast<std::size_t>(std::upper_bound(r.t.begin(), r.t.end(), sl.ta) - r.t.begin());
+  std::size_t j = first > 0 ? first - 1 : 0;
+  for (; j < r.size() && r.t[j] < sl.tb; ++j) {
+    const double t0 = std::max(r.t[j], sl.ta), t1 = j + 1 < r.size() ? std::min(r.t[j + 1], sl.tb) : sl.tb;
+    if (t1 > t0) o.V += r.voltage[j] * (W(t1) - W(t0));
+    if (r.t[j] <= sl.ta) continue;
+    const double x = (r.t[j] - c) / H, u = 1 - x * x;
+    const double w0 = u * u * u * u * norm, w1 = -8 * x * u * u * u * norm / H,
+                 w2 = u * u * (56 * x * x - 8) * norm / (H * H);
+    const double dt = 0.5 * ((j + 1 < r.size() ? r.t[j + 1] : r.t[j]) - (j > 0 ? r.t[j - 1] : r.t[j]));
+    o.th2 += dt * w2 * r.theta[j];
+    o.th1 -= dt * w1 * r.theta[j];
+    o.al += dt * w0 * r.alpha[j];
+    o.s22 += dt * dt * w2 * w2, o.s12 += dt * dt * w2 * w1, o.s11 += dt * dt * w1 * w1,
+        o.s00 += dt * dt * w0 * w0;
+  }
+  return o;
 }
 
 /// Least squares A x = rhs with columns scaled to unit norm; the covariance from the residual
@@ -228,11 +279,19 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
   // Sliding: |theta'| above kSlideRate with one sign over the whole window of the row.
   std::vector<int> dir(m);
   for (std::size_t k = 0; k < m; ++k) dir[k] = f.th1[k] > kSlideRate ? 1 : f.th1[k] < -kSlideRate ? -1 : 0;
-  std::vector<std::size_t> pos(m + 1, 0), neg(m + 1, 0);
-  for (std::size_t k = 0; k < m; ++k) pos[k + 1] = pos[k] + (dir[k] > 0), neg[k + 1] = neg[k] + (dir[k] < 0);
-  std::vector<std::size_t> motor;
-  std::vector<int> motor_dir;
-  {
+  const double G = p.eta_g * p.eta_m * p.Kg * p.Km / p.Rm, kemf = p.Kg * p.Km;
+  // The rows of the motor equation for a per-row sliding sign `sg`: filtered rows whose whole
+  // window slides one way, and slides (maximal runs of one sign, less a margin).
+  struct Selection {
+    std::vector<std::size_t> rows;
+    std::vector<int> rows_dir;
+    std::vector<Slide> slides;
+  };
+  const double sl_min = kSlideMin;
+  auto select = [&](const std::vector<int>& sg, double margin) {
+    Selection sel;
+    std::vector<std::size_t> pos(m + 1, 0), neg(m + 1, 0);
+    for (std::size_t k = 0; k < m; ++k) pos[k + 1] = pos[k] + (sg[k] > 0), neg[k + 1] = neg[k] + (sg[k] < 0);
     std::size_t a = 0, b = 0;
     const double first = r.t[f.idx[0]], last = r.t[f.idx[m - 1]];
     for (std::size_t k = 0; k < m; ++k) {
@@ -242,14 +301,28 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
       if (tk - H < first || tk + H > last) continue;  // the rate is unknown near the edges
       const std::size_t len = b - a + 1;
       if (pos[b + 1] - pos[a] == len)
-        motor.push_back(k), motor_dir.push_back(1);
+        sel.rows.push_back(k), sel.rows_dir.push_back(1);
       else if (neg[b + 1] - neg[a] == len)
-        motor.push_back(k), motor_dir.push_back(-1);
+        sel.rows.push_back(k), sel.rows_dir.push_back(-1);
     }
-  }
+    for (std::size_t k = 0; k < m;) {
+      if (sg[k] == 0) {
+        ++k;
+        continue;
+      }
+      std::size_t e = k;
+      while (e + 1 < m && sg[e + 1] == sg[k]) ++e;
+      const double ta = r.t[f.idx[k]] + margin, tb = r.t[f.idx[e]] - margin;
+      if (k > 0 && e + 1 < m && tb - ta >= sl_min) sel.slides.push_back({ta, tb, sg[k]});
+      k = e + 1;
+    }
+    return sel;
+  };
+  Selection sel = select(dir, kSlideMarginData * sigma);
+  const std::vector<std::size_t>& motor = sel.rows;
   fit.motor_rows = motor.size();
   fit.motor_stuck = n - fit.edge - motor.size();
-  fit.motor_positive = static_cast<std::size_t>(std::count(motor_dir.begin(), motor_dir.end(), 1));
+  fit.motor_positive = static_cast<std::size_t>(std::count(sel.rows_dir.begin(), sel.rows_dir.end(), 1));
   fit.motor_negative = fit.motor_rows - fit.motor_positive;
   fit.link_rows = fl.idx.size();
   if (motor.size() < kMinSamples / 4) {
@@ -266,28 +339,61 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
     return false;
   }
 
-  // Motor equation: Jh, b, fc, Ks.
-  const double G = p.eta_g * p.eta_m * p.Kg * p.Km / p.Rm, kemf = p.Kg * p.Km;
-  const auto nm = static_cast<Eigen::Index>(motor.size());
-  auto motor_regressor = [&](const Filtered& src) {
-    Eigen::MatrixXd A(nm, 4);
-    for (Eigen::Index q = 0; q < nm; ++q) {
-      const std::size_t k = motor[static_cast<std::size_t>(q)];
-      A(q, 0) = src.th2[k];
-      A(q, 1) = src.th1[k];
-      A(q, 2) = motor_dir[static_cast<std::size_t>(q)];
-      A(q, 3) = -src.al[k];
+  // Motor equation: Jh, b, fc, Ks. Row weights: the inverse of each row's quantization noise
+  // (the same count size on theta and alpha), from the nominal Jh, b + G Kg Km and Ks.
+  const double Bn = p.b + G * kemf;
+  double gauss_noise = 0;
+  {
+    const double s2 = sigma * sigma, c0 = 1 / (sigma * std::sqrt(2 * kPi));
+    double a = 0, z = 0;
+    const auto K = static_cast<int>(std::floor(H / dt));
+    for (int jj = -K; jj <= K; ++jj) {
+      const double u = jj * dt, g0 = c0 * std::exp(-0.5 * u * u / s2);
+      const double k1 = dt * -u / s2 * g0, k2 = dt * (u * u / (s2 * s2) - 1 / s2) * g0;
+      a += (p.Jh * k2 + Bn * k1) * (p.Jh * k2 + Bn * k1);
+      z += dt * g0 * dt * g0;
     }
-    return A;
-  };
-  const Eigen::MatrixXd A = motor_regressor(f);
-  Eigen::VectorXd rhs(nm);
-  double motor_scale = 0;
-  for (Eigen::Index q = 0; q < nm; ++q) {
-    const std::size_t k = motor[static_cast<std::size_t>(q)];
-    rhs(q) = G * f.V[k] - G * kemf * f.th1[k];
-    motor_scale += (G * f.V[k]) * (G * f.V[k]);
+    gauss_noise = std::sqrt(a + p.Ks * p.Ks * z);
   }
+  auto slide_noise = [&](const SlideRow& o) {
+    return std::sqrt(p.Jh * p.Jh * o.s22 - 2 * p.Jh * Bn * o.s12 + Bn * Bn * o.s11 + p.Ks * p.Ks * o.s00);
+  };
+  // Regressor (from `src`, filtered as `fs`) and right-hand side (from the recording).
+  auto regressor = [&](const Selection& se, const Recording& src, const Filtered& fs) {
+    const auto nm = static_cast<Eigen::Index>(se.rows.size());
+    const auto ns = static_cast<Eigen::Index>(se.slides.size());
+    Eigen::MatrixXd M(nm + ns, 4);
+    const double wg = 1 / gauss_noise;
+    for (Eigen::Index q = 0; q < nm; ++q) {
+      const std::size_t k = se.rows[static_cast<std::size_t>(q)];
+      M.row(q) << wg * fs.th2[k], wg * fs.th1[k], wg * se.rows_dir[static_cast<std::size_t>(q)],
+          -wg * fs.al[k];
+    }
+    for (Eigen::Index q = 0; q < ns; ++q) {
+      const Slide& sl = se.slides[static_cast<std::size_t>(q)];
+      const SlideRow o = slide_row(src, sl);
+      const double ws = 1 / slide_noise(slide_row(r, sl));
+      M.row(nm + q) << ws * o.th2, ws * o.th1, ws * sl.dir, -ws * o.al;
+    }
+    return M;
+  };
+  auto right = [&](const Selection& se) {
+    const auto nm = static_cast<Eigen::Index>(se.rows.size());
+    const auto ns = static_cast<Eigen::Index>(se.slides.size());
+    Eigen::VectorXd v(nm + ns);
+    const double wg = 1 / gauss_noise;
+    for (Eigen::Index q = 0; q < nm; ++q) {
+      const std::size_t k = se.rows[static_cast<std::size_t>(q)];
+      v(q) = wg * (G * f.V[k] - G * kemf * f.th1[k]);
+    }
+    for (Eigen::Index q = 0; q < ns; ++q) {
+      const SlideRow o = slide_row(r, se.slides[static_cast<std::size_t>(q)]);
+      v(nm + q) = (G * o.V - G * kemf * o.th1) / slide_noise(o);
+    }
+    return v;
+  };
+  Eigen::MatrixXd A = regressor(sel, r, f);
+  Eigen::VectorXd rhs = right(sel);
   const double corr_motor = 1;
   const double corr_link = 1;
   Solution sm = solve(A, rhs, corr_motor);
@@ -308,7 +414,9 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
 
   // Instrumental-variable passes: instruments from the plant simulated with the current
   // estimate and the recorded voltage (noise-free, and correlated with the true regressors
-  // even when the estimate is off).
+  // even when the estimate is off). The simulation also knows when its motor sticks, which
+  // the filtered data blur over several milliseconds: a row or slide with a simulated stick
+  // in it is dropped, since static friction there is not +-fc.
   auto current = [&](const Solution& a, const Solution& l) {
     Parameters<double> q = p;
     q.Jh = a.x(0), q.b = a.x(1), q.fc = a.x(2), q.Ks = a.x(3);
@@ -324,15 +432,39 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
     Recording clean = r;
     for (std::size_t k = 0; k < n; ++k)
       clean.theta[k] = s.samples[k].x.theta, clean.alpha[k] = s.samples[k].x.alpha;
-    sm = solve_iv(A, motor_regressor(filter(clean, sigma)), rhs, corr_motor);
+    {
+      std::vector<int> sg(m);
+      for (std::size_t k = 0; k < m; ++k) {
+        const sim::SimSample& x = s.samples[f.idx[k]];
+        const int sd = x.mode == sim::FrictionMode::Stuck ? 0
+                       : x.x.theta_dot > 0                ? 1
+                       : x.x.theta_dot < 0                ? -1
+                                                          : 0;
+        sg[k] = sd == dir[k] ? sd : 0;
+      }
+      const Selection next = select(sg, kSlideMarginSim * sigma);
+      if (next.rows.size() >= kMinSamples / 4) {
+        sel = next;
+        A = regressor(sel, r, f);
+        rhs = right(sel);
+      }
+    }
+    sm = solve_iv(A, regressor(sel, clean, filter(clean, sigma)), rhs, corr_motor);
     sl = solve_iv(L, link_regressor(filter(clean, sigma_link)), lr, corr_link);
     fit.iv_passes = pass + 1;
   }
+  const auto nm = static_cast<Eigen::Index>(sel.rows.size());
+  double motor_scale = 0;
+  for (const std::size_t k : sel.rows) motor_scale += (G * f.V[k]) * (G * f.V[k]);
+  fit.motor_rows = sel.rows.size();
+  fit.motor_stuck = n - fit.edge - sel.rows.size();
+  fit.motor_positive = static_cast<std::size_t>(std::count(sel.rows_dir.begin(), sel.rows_dir.end(), 1));
+  fit.motor_negative = fit.motor_rows - fit.motor_positive;
 
   const double Jh = sm.x(0), b = sm.x(1), fc = sm.x(2), Ks = sm.x(3);
   const double JL = sl.x(0) * Ks, mgh = sl.x(1) * Ks, gh = p.g * p.h, mass = mgh / gh;
   auto product_se = [](double a, double sa, double c, double sc) { return std::hypot(a * sc, c * sa); };
-  fit.motor_rms = std::sqrt(sm.res.squaredNorm() / double(nm));
+  fit.motor_rms = std::sqrt(sm.res.head(nm).squaredNorm() / double(nm)) * gauss_noise;
   fit.link_rms = std::fabs(Ks) * std::sqrt(sl.res.squaredNorm() / double(nl));
   fit.motor_scale = std::sqrt(motor_scale / double(nm));
   fit.link_scale = std::fabs(Ks) * lr.norm() / std::sqrt(double(nl));
