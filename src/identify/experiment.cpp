@@ -1,10 +1,14 @@
 // The excitation. Blocks of full-voltage bangs, +A for T, -A for 2T, +A for T, then a rest at
 // 0 V: the voltage jumps excite the link mode and accelerate the motor hard (Jh), the bangs
-// make it slide both ways at two speeds (b apart from fc), and during the rests the motor
-// sticks while the link rings freely (JL, m against Ks). Each block is antisymmetric and
-// returns the motor to where it started, so nothing drifts on any plant whose friction and
-// gravity are symmetric about hanging down; T is short enough that the fastest plant 30 %
-// off the nominal one still keeps the link within +-pi/2.
+// make it slide both ways at two speeds, and during the rests the motor sticks while the link
+// rings freely (JL, m against Ks). Then two ramps, a jump to +-vmax falling linearly to below
+// where the weakest friction holds the motor: the motor slows down through every speed to a
+// stop on any plant, which separates b from fc far better than two speeds, whatever the
+// plant's friction (fc is what the feed-forward needs most precisely). Each block and the
+// pair of ramps are antisymmetric and return the motor to where it started, so nothing drifts
+// on any plant whose friction and gravity are symmetric about hanging down; T and the ramp's
+// length are short enough that the fastest plant 30 % off the nominal one still keeps the
+// link within +-pi/2.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -26,26 +30,42 @@ struct Block {
   double half;   ///< T [s]
 };
 
+/// A jump to `level` falling linearly to `end` over `length`, then 0 V for `rest`.
+struct Ramp {
+  double level, end, length, rest;
+};
+
 struct Pattern {
   Block blocks[4];
   double rest;
+  Ramp ramps[2];
   double period() const {
     double s = 0;
     for (const Block& b : blocks) s += 4 * b.half + rest;
+    for (const Ramp& r : ramps) s += r.length + r.rest;
     return s;
   }
 };
 
 Pattern pattern(const Parameters<double>& p, double vmax) {
-  const double high = vmax, low = 0.5 * (vmax + breakaway_worst(p));
+  // The low amplitude close to the breakaway of the plant with fc 30 % high, so that the two
+  // speeds differ as much as possible there while every plant still slides.
+  const double high = vmax, low = 0.25 * vmax + 0.75 * breakaway_worst(p);
   // T from the steady speed of the fastest plant (fc and b 30 % low): it travels at most
   // 0.45 rad in T.
-  const double G = torque_per_volt(p), k = p.Kg * p.Km;
+  const double G = torque_per_volt(p), k = p.Kg * p.Km, fc_low = 0.7 * p.fc, B_low = 0.7 * p.b + G * k;
   auto half = [&](double A) {
-    const double w = (G * A - 0.7 * p.fc) / (0.7 * p.b + G * k);
+    const double w = (G * A - fc_low) / B_low;
     return std::fmin(0.5, std::fmax(0.05, 0.45 / w));
   };
-  return {{{high, half(high)}, {low, half(low)}, {-high, half(high)}, {-low, half(low)}}, 0.3};
+  // The ramp ends at 0.9 of the voltage that holds the fastest plant; on it the speed falls
+  // from w0 to 0 while the voltage falls to that hold voltage (quasi-statically, the motor's
+  // own time constant is ~7 ms), travelling w0 / 2 times that time: at most 0.6 rad.
+  const double hold = fc_low / G, end = 0.9 * hold, w0 = (G * vmax - fc_low) / B_low;
+  const double length = 0.6 / (0.5 * w0 * (vmax - hold) / (vmax - end));
+  return {{{high, half(high)}, {low, half(low)}, {-high, half(high)}, {-low, half(low)}},
+          0.3,
+          {{vmax, end, length, 0.1}, {-vmax, -end, length, 0.1}}};
 }
 
 }  // namespace
@@ -59,6 +79,11 @@ double experiment_voltage(const Parameters<double>& nominal, double vmax, double
     if (s < 4 * b.half) return b.level;
     if (s < 4 * b.half + pat.rest) return 0.0;
     s -= 4 * b.half + pat.rest;
+  }
+  for (const Ramp& r : pat.ramps) {
+    if (s < r.length) return r.level + (r.end - r.level) * s / r.length;
+    if (s < r.length + r.rest) return 0.0;
+    s -= r.length + r.rest;
   }
   return 0.0;
 }
