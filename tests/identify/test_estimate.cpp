@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "simulated.hpp"
 
@@ -36,6 +37,46 @@ TEST(IdentifyEstimate, ExactDataRecoversThePlantToTheMethodsPrecision) {
   expect_recovered(est, plant, 1e-4, 1e-4);
 }
 
+// A plant with little friction (fc, b 30 % low, Jh 30 % high) under bangs of 12.96 V (the
+// previous excitation's low amplitude): the link drags the motor into short sticks, some in
+// the middle of a bang, that the filtered speed does not show. Rows over such a stick carry
+// static friction as if it were +-fc; the simulated stick times leave them out (without that,
+// fc came out 0.15 % low from these exact data).
+TEST(IdentifyEstimate, ExactDataWithShortSticks) {
+  const Parameters<double> nominal;
+  const double e[6] = {0.2, -0.3, -0.1, 0.3, -0.3, -0.3};
+  const Parameters<double> plant = perturbed(nominal, e);
+  const double G = nominal.Kg * nominal.Km / nominal.Rm, low = 0.5 * (kVmax + 1.3 * nominal.fc / G);
+  const double w_high = (G * kVmax - 0.7 * nominal.fc) / (0.7 * nominal.b + G * nominal.Kg * nominal.Km);
+  const double w_low = (G * low - 0.7 * nominal.fc) / (0.7 * nominal.b + G * nominal.Kg * nominal.Km);
+  const double blocks[4][2] = {
+      {kVmax, 0.45 / w_high}, {low, 0.45 / w_low}, {-kVmax, 0.45 / w_high}, {-low, 0.45 / w_low}};
+  Recording r;  // 12 periods of the four blocks +A T, -A 2T, +A T, 0 V 0.3 s, at 1 kHz
+  for (int period = 0; period < 12; ++period)
+    for (const auto& b : blocks)
+      for (const auto& [v, length] : {std::pair{b[0], b[1]}, {-b[0], 2 * b[1]}, {b[0], b[1]}, {0.0, 0.3}})
+        for (long k = std::lround(length * 1000); k > 0; --k) {
+          r.t.push_back(double(r.t.size()) * 1e-3);
+          r.voltage.push_back(v);
+        }
+  sim::Options opt;
+  opt.output_times = r.t;
+  opt.rtol = 1e-9;
+  opt.atol = 1e-11;
+  const sim::Simulation s = sim::simulate(plant, recorded_voltage(r), {}, 0.0, r.t.back(), opt);
+  ASSERT_TRUE(s.ok()) << s.error->message;
+  int mid_bang_sticks = 0;
+  for (std::size_t k = 1; k < s.samples.size(); ++k)
+    mid_bang_sticks += s.samples[k].mode == sim::FrictionMode::Stuck &&
+                       s.samples[k - 1].mode != sim::FrictionMode::Stuck && r.voltage[k] != 0;
+  EXPECT_GT(mid_bang_sticks, 0);  // the case this test is about
+  for (const sim::SimSample& q : s.samples) r.theta.push_back(q.x.theta), r.alpha.push_back(q.x.alpha);
+  Estimate est;
+  std::string error;
+  ASSERT_TRUE(estimate(r, nominal, est, error)) << error;
+  expect_recovered(est, plant, 1e-4, 1e-4);
+}
+
 struct Case {
   double e[6];
 };
@@ -51,6 +92,9 @@ TEST_P(QuantizedPlants, TargetsMet) {
   std::string error;
   ASSERT_TRUE(estimate(r, nominal, est, error)) << error;
   expect_recovered(est, plant, 0.01, 0.05);
+  // fc is what the feed-forward needs most precisely: the 0.5 s move's residual vibration
+  // grows by ~3e-4 rad per 0.1 % of fc error. The estimator's error is ~0.02 % here.
+  EXPECT_NEAR(est.value[5] / plant.fc, 1.0, 1e-3);
   EXPECT_GT(est.fit.motor_positive, 0u);
   EXPECT_GT(est.fit.motor_negative, 0u);
   EXPECT_LT(est.fit.motor_rows, est.fit.link_rows);  // stuck phases are left out
