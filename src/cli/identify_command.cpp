@@ -177,7 +177,8 @@ int run_identify(const IdentifyCommand& cmd, const ParameterSet<double>& ps, std
       << " ms); motor equation " << f.motor_rows << " rows while sliding (" << f.motor_positive
       << " forward, " << f.motor_negative << " backward; sigma " << g(f.filter_sigma * 1e3) << " ms), "
       << f.motor_stuck
-      << " left out: the motor at rest or reversing within the window (static friction unknown)\n";
+      << " left out: the motor at rest or reversing within the window (static friction unknown); "
+      << f.motor_slides << " whole slides, each integrated against a smooth weight\n";
   for (std::size_t k = 0; k < identify::kEstimated.size(); ++k)
     err << pre << field_name(identify::kEstimated[k]) << " = " << g(est.value[k], 6) << " +- "
         << g(est.std_error[k], 2) << " (nominal " << g(field_value(ps.arm, identify::kEstimated[k]), 6)

@@ -7,7 +7,10 @@
 //   link (always):                  JL g''*y + Ks g*alpha - m g h g*sin(y) = 0
 // with G = eta_g eta_m Kg Km / Rm known from the datasheet constants. The motor rows fix the
 // scale (Ks in N m/rad); the link rows add JL/Ks and m g h/Ks. The voltage is integrated
-// against g exactly as the zero-order hold it is.
+// against g exactly as the zero-order hold it is. Beside the filtered rows, every whole slide
+// of the motor gives one more row, the motor equation integrated against a smooth weight that
+// spans the slide: far less quantization noise per unit of fc, which the feed-forward needs
+// most precisely. Each row is weighted by the inverse of its quantization noise.
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -147,7 +150,7 @@ struct Slide {
 /// derivatives vanish at both ends, so integration by parts leaves no boundary terms and
 /// int w theta'' = int w'' theta, int w theta' = -int w' theta. The Coulomb torque is fc s
 /// exactly, and a support as long as the slide averages far more quantization than the 4 ms
-/// filter does. `noise` collects the sums that give the row's quantization noise.
+/// filter does. s22, s12, s11 and s00 give the row's quantization noise.
 struct SlideRow {
   double th2, th1, al, V;
   double s22, s12, s11, s00;
@@ -460,6 +463,7 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
   fit.motor_stuck = n - fit.edge - sel.rows.size();
   fit.motor_positive = static_cast<std::size_t>(std::count(sel.rows_dir.begin(), sel.rows_dir.end(), 1));
   fit.motor_negative = fit.motor_rows - fit.motor_positive;
+  fit.motor_slides = sel.slides.size();
 
   const double Jh = sm.x(0), b = sm.x(1), fc = sm.x(2), Ks = sm.x(3);
   const double JL = sl.x(0) * Ks, mgh = sl.x(1) * Ks, gh = p.g * p.h, mass = mgh / gh;

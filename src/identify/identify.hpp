@@ -76,6 +76,7 @@ struct FitSummary {
   std::size_t motor_stuck{};     ///< interior samples left out of the motor equation: motor at rest nearby
   std::size_t motor_positive{};  ///< motor rows sliding forward
   std::size_t motor_negative{};  ///< motor rows sliding backward
+  std::size_t motor_slides{};    ///< whole slides (stick or reversal to the next) added as one row each
   double filter_sigma{};         ///< width of the motor equation's Gaussian filter [s]
   double filter_sigma_link{};    ///< width of the link equation's filter [s]
   double motor_rms{};            ///< RMS residual of the filtered motor equation [N m]
