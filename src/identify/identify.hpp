@@ -19,8 +19,8 @@ namespace flatarm::identify {
 // Experiment
 
 /// Default length of the excitation [s]. The parameter targets (Ks, JL, m within 1 %; Jh, b,
-/// fc within 5 %) hold from 10 s on plants up to 30 % off; the residual vibration of a plan
-/// made with the estimate depends on fc to a few 1e-4, which improves up to this length
+/// fc within 5 %) hold from 6 s on plants up to 30 % off; the residual vibration of a plan
+/// made with the estimate needs fc within about 0.03 %, which improves up to this length
 /// (measured, see docs/identify.md).
 inline constexpr double kDefaultDuration = 30.0;
 inline constexpr double kDefaultRate = 1000.0;
