@@ -1,11 +1,11 @@
 // The excitation. Blocks of full-voltage bangs, +A for T, -A for 2T, +A for T, then a rest at
 // 0 V: the voltage jumps excite the link mode and accelerate the motor hard (Jh), the bangs
 // make it slide both ways at two speeds, and during the rests the motor sticks while the link
-// rings freely (JL, m against Ks). Then two ramps, a jump to +-vmax falling linearly to below
+// rings freely (JL, m against Ks). Then four ramps, a jump to +-vmax falling linearly to below
 // where the weakest friction holds the motor: the motor slows down through every speed to a
 // stop on any plant, which separates b from fc far better than two speeds, whatever the
-// plant's friction (fc is what the feed-forward needs most precisely). Each block and the
-// pair of ramps are antisymmetric and return the motor to where it started, so nothing drifts
+// plant's friction (fc is what the feed-forward needs most precisely). Each block and each
+// pair of ramps is antisymmetric and returns the motor to where it started, so nothing drifts
 // on any plant whose friction and gravity are symmetric about hanging down; T and the ramp's
 // length are short enough that the fastest plant 30 % off the nominal one still keeps the
 // link within +-pi/2.
@@ -38,7 +38,7 @@ struct Ramp {
 struct Pattern {
   Block blocks[4];
   double rest;
-  Ramp ramps[2];
+  Ramp ramps[4];
   double period() const {
     double s = 0;
     for (const Block& b : blocks) s += 4 * b.half + rest;
@@ -63,9 +63,10 @@ Pattern pattern(const Parameters<double>& p, double vmax) {
   // own time constant is ~7 ms), travelling w0 / 2 times that time: at most 0.6 rad.
   const double hold = fc_low / G, end = 0.9 * hold, w0 = (G * vmax - fc_low) / B_low;
   const double length = 0.6 / (0.5 * w0 * (vmax - hold) / (vmax - end));
-  return {{{high, half(high)}, {low, half(low)}, {-high, half(high)}, {-low, half(low)}},
+  const Ramp up{vmax, end, length, 0.1}, down{-vmax, -end, length, 0.1};
+  return {{{high, half(high)}, {-high, half(high)}, {low, half(low)}, {-low, half(low)}},
           0.3,
-          {{vmax, end, length, 0.1}, {-vmax, -end, length, 0.1}}};
+          {up, down, up, down}};
 }
 
 }  // namespace
