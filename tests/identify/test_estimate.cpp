@@ -7,7 +7,10 @@
 #include <random>
 #include <utility>
 
+#include "plant.hpp"
 #include "simulated.hpp"
+#include "strategy.hpp"
+#include "study.hpp"
 
 namespace flatarm::identify::testing {
 namespace {
@@ -77,6 +80,17 @@ TEST(IdentifyEstimate, ExactDataWithShortSticks) {
   expect_recovered(est, plant, 1e-4, 1e-4);
 }
 
+/// Residual vibration of the comparison's 0.5 s move (0 -> 0.06 rad), the flat feed-forward
+/// planned with `planner` and run open loop on the CVODE plant `plant`.
+double fast_move_residual(const Parameters<double>& planner, const Parameters<double>& plant) {
+  compare::Move mv;
+  EXPECT_TRUE(compare::find_move("fast", mv));
+  const compare::Strategy s(compare::StrategyKind::Flat, planner, mv, compare::default_gains(planner));
+  const compare::RunOptions opt;
+  const compare::Trace tr = compare::simulate(s, plant, mv.y1, s.end_time() + opt.window, opt);
+  return compare::measure(tr, s.end_time(), mv.y2).residual;
+}
+
 struct Case {
   double e[6];
 };
@@ -95,6 +109,9 @@ TEST_P(QuantizedPlants, TargetsMet) {
   // fc is what the feed-forward needs most precisely: the 0.5 s move's residual vibration
   // grows by ~3e-4 rad per 0.1 % of fc error. The estimator's error is ~0.02 % here.
   EXPECT_NEAR(est.value[5] / plant.fc, 1.0, 1e-3);
+  // The target itself: the move planned with the identified file leaves at most 1e-4 rad of
+  // residual vibration on the plant (2.4e-5 rad at most on these three).
+  EXPECT_LE(fast_move_residual(est.params, plant), 1e-4);
   EXPECT_GT(est.fit.motor_positive, 0u);
   EXPECT_GT(est.fit.motor_negative, 0u);
   EXPECT_LT(est.fit.motor_rows, est.fit.link_rows);  // stuck phases are left out
