@@ -446,7 +446,10 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
         sg[k] = sd == dir[k] ? sd : 0;
       }
       const Selection next = select(sg, kSlideMarginSim * sigma);
-      if (next.rows.size() >= kMinSamples / 4) {
+      const auto forward = std::count(next.rows_dir.begin(), next.rows_dir.end(), 1);
+      // Kept only if it still has rows both ways (it always does unless the estimate is far off).
+      if (next.rows.size() >= kMinSamples / 4 && forward > 0 &&
+          static_cast<std::size_t>(forward) < next.rows.size()) {
         sel = next;
         A = regressor(sel, r, f);
         rhs = right(sel);
