@@ -290,7 +290,6 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
     std::vector<int> rows_dir;
     std::vector<Slide> slides;
   };
-  const double sl_min = kSlideMin;
   auto select = [&](const std::vector<int>& sg, double margin) {
     Selection sel;
     std::vector<std::size_t> pos(m + 1, 0), neg(m + 1, 0);
@@ -316,7 +315,7 @@ bool estimate(const Recording& r, const Parameters<double>& nominal, Estimate& o
       std::size_t e = k;
       while (e + 1 < m && sg[e + 1] == sg[k]) ++e;
       const double ta = r.t[f.idx[k]] + margin, tb = r.t[f.idx[e]] - margin;
-      if (k > 0 && e + 1 < m && tb - ta >= sl_min) sel.slides.push_back({ta, tb, sg[k]});
+      if (k > 0 && e + 1 < m && tb - ta >= kSlideMin) sel.slides.push_back({ta, tb, sg[k]});
       k = e + 1;
     }
     return sel;
