@@ -19,8 +19,8 @@ namespace flatarm::identify {
 // Experiment
 
 /// Default length of the excitation [s]. The parameter targets (Ks, JL, m within 1 %; Jh, b,
-/// fc within 5 %) hold from 10 s on plants up to 30 % off; the residual vibration of a plan
-/// made with the estimate depends on fc to a few 1e-4, which improves up to this length
+/// fc within 5 %) hold from 6 s on plants up to 30 % off; the residual vibration of a plan
+/// made with the estimate needs fc within about 0.03 %, which improves up to this length
 /// (measured, see docs/identify.md).
 inline constexpr double kDefaultDuration = 30.0;
 inline constexpr double kDefaultRate = 1000.0;
@@ -76,6 +76,7 @@ struct FitSummary {
   std::size_t motor_stuck{};     ///< interior samples left out of the motor equation: motor at rest nearby
   std::size_t motor_positive{};  ///< motor rows sliding forward
   std::size_t motor_negative{};  ///< motor rows sliding backward
+  std::size_t motor_slides{};    ///< whole slides (stick or reversal to the next) added as one row each
   double filter_sigma{};         ///< width of the motor equation's Gaussian filter [s]
   double filter_sigma_link{};    ///< width of the link equation's filter [s]
   double motor_rms{};            ///< RMS residual of the filtered motor equation [N m]
