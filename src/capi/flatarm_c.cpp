@@ -4,8 +4,8 @@
 #include "flatarm/c/flatarm.h"
 
 #include <new>
-#include <type_traits>
 
+#include "c_blocks.hpp"
 #include "flatarm/generator.hpp"
 
 namespace {
@@ -13,6 +13,8 @@ namespace {
 using flatarm::Field;
 using flatarm::Phase;
 using flatarm::Result;
+using flatarm::capi::CTypes;
+using flatarm::capi::generator;
 
 // The C enums are the C++ ones spelled in C: a cast converts between them.
 // The planning results group the C++ ones (c_result below).
@@ -37,43 +39,6 @@ static_assert(sizeof(flatarm_params_f) == flatarm::kFieldCount * sizeof(float));
 static_assert(sizeof(flatarm_params_d) == flatarm::kFieldCount * sizeof(double));
 static_assert(FLATARM_BOUNDARY_SIZE == flatarm::Generator<float>::Polynomial::kOrder + 1);
 static_assert(FLATARM_JET_SIZE == flatarm::kJetOrder + 1);
-
-template <class S>
-struct CTypes;
-template <>
-struct CTypes<float> {
-  using Gen = flatarm_generator_f;
-  using Params = flatarm_params_f;
-  using Values = flatarm_values_f;
-};
-template <>
-struct CTypes<double> {
-  using Gen = flatarm_generator_d;
-  using Params = flatarm_params_d;
-  using Values = flatarm_values_d;
-};
-
-template <class S>
-constexpr bool fits() {
-  using G = flatarm::Generator<S>;
-  using C = typename CTypes<S>::Gen;
-  // Trivially destructible: the C side never has to destroy the state.
-  return sizeof(G) <= sizeof(C) && alignof(G) <= alignof(C) && std::is_trivially_destructible_v<G> &&
-         std::is_trivially_copyable_v<G>;
-}
-static_assert(fits<float>(),
-              "flatarm_generator_f is too small or under-aligned: raise FLATARM_GENERATOR_WORDS");
-static_assert(fits<double>(),
-              "flatarm_generator_d is too small or under-aligned: raise FLATARM_GENERATOR_WORDS");
-
-template <class S>
-flatarm::Generator<S>& state(typename CTypes<S>::Gen* g) noexcept {
-  return *std::launder(reinterpret_cast<flatarm::Generator<S>*>(g->storage_));
-}
-template <class S>
-const flatarm::Generator<S>& state(const typename CTypes<S>::Gen* g) noexcept {
-  return *std::launder(reinterpret_cast<const flatarm::Generator<S>*>(g->storage_));
-}
 
 // Member by member from the field table (field.hpp): a field added there is mapped here.
 // The C structs keep vmax and imax beside the physics (one struct per precision, as in C++'s
@@ -141,7 +106,7 @@ flatarm_result plan(typename CTypes<S>::Gen* gen, const typename CTypes<S>::Para
   // The generator does not use vmax/imax, but the C struct carries them: they must be valid too
   // (checked first, so that the generator is untouched when they are not).
   flatarm::Status st = flatarm::validate(set.amplifier);
-  if (st.ok()) st = state<S>(gen).plan(set.arm, lo, hi, t1, t2);
+  if (st.ok()) st = generator<S>(gen).plan(set.arm, lo, hi, t1, t2);
   report(bad, st);
   return c_result(st);
 }
@@ -160,7 +125,7 @@ flatarm_result plan_rest_to_rest(typename CTypes<S>::Gen* gen, const typename CT
 template <class S>
 flatarm_phase sample(const typename CTypes<S>::Gen* gen, S t, typename CTypes<S>::Values* out) noexcept {
   flatarm::Sample<S> s;  // written whole by sample()
-  state<S>(gen).sample(t, s);
+  generator<S>(gen).sample(t, s);
   const flatarm::Jet<S>& y = s.y;
   const flatarm::MotionState<S>& x = s.x;
   const flatarm::Phase phase = s.phase;

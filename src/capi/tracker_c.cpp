@@ -1,10 +1,10 @@
 // The C interface over flatarm::Tracker<float> and <double> (flatarm/c/tracker.h). The
-// generator block is the one flatarm_c.cpp constructs a flatarm::Generator in.
+// generator block is the one flatarm_c.cpp constructs a flatarm::Generator in (c_blocks.hpp).
 #include "flatarm/c/tracker.h"
 
 #include <new>
-#include <type_traits>
 
+#include "c_blocks.hpp"
 #include "flatarm/generator.hpp"
 #include "flatarm/hold.hpp"
 #include "flatarm/tracker.hpp"
@@ -12,49 +12,24 @@
 namespace {
 
 using flatarm::TrackerResult;
+using flatarm::capi::CTypes;
+using flatarm::capi::generator;
 
 static_assert(FLATARM_TRACKER_OK == int(TrackerResult::Ok) &&
               FLATARM_TRACKER_INVALID_DESIGN == int(TrackerResult::InvalidDesign) &&
               FLATARM_TRACKER_NOT_CONTROLLABLE == int(TrackerResult::NotControllable) &&
               FLATARM_TRACKER_FILTER_DIVERGED == int(TrackerResult::FilterDiverged));
 
-template <class S>
-struct CTypes;
-template <>
-struct CTypes<float> {
-  using Gen = flatarm_generator_f;
-  using Trk = flatarm_tracker_f;
-  using Design = flatarm_tracker_design_f;
-  using Out = flatarm_tracker_output_f;
-  using Values = flatarm_values_f;
-};
-template <>
-struct CTypes<double> {
-  using Gen = flatarm_generator_d;
-  using Trk = flatarm_tracker_d;
-  using Design = flatarm_tracker_design_d;
-  using Out = flatarm_tracker_output_d;
-  using Values = flatarm_values_d;
-};
-
-template <class S>
-constexpr bool fits() {
-  using T = flatarm::Tracker<S>;
-  using C = typename CTypes<S>::Trk;
-  // Trivially destructible: the C side never destroys it. (Eigen's matrices are not trivially
-  // copyable by the letter, so the block is only ever written by placement new.)
-  return sizeof(T) <= sizeof(C) && alignof(T) <= alignof(C) && std::is_trivially_destructible_v<T>;
-}
-static_assert(fits<float>(), "flatarm_tracker_f is too small or under-aligned: raise FLATARM_TRACKER_WORDS");
-static_assert(fits<double>(), "flatarm_tracker_d is too small or under-aligned: raise FLATARM_TRACKER_WORDS");
+// Unlike the generator, not trivially copyable: Eigen's matrices are not by the letter, so the
+// block is only ever written by placement new.
+static_assert(flatarm::capi::fits_block<flatarm::Tracker<float>, flatarm_tracker_f>(),
+              "flatarm_tracker_f is too small or under-aligned: raise FLATARM_TRACKER_WORDS");
+static_assert(flatarm::capi::fits_block<flatarm::Tracker<double>, flatarm_tracker_d>(),
+              "flatarm_tracker_d is too small or under-aligned: raise FLATARM_TRACKER_WORDS");
 
 template <class S>
 flatarm::Tracker<S>& tracker(typename CTypes<S>::Trk* t) noexcept {
-  return *std::launder(reinterpret_cast<flatarm::Tracker<S>*>(t->storage_));
-}
-template <class S>
-const flatarm::Generator<S>& generator(const typename CTypes<S>::Gen* g) noexcept {
-  return *std::launder(reinterpret_cast<const flatarm::Generator<S>*>(g->storage_));
+  return flatarm::capi::in_block<flatarm::Tracker<S>>(t);
 }
 
 template <class S>
