@@ -33,7 +33,7 @@ if(FLATARM_BUILD_CLI)
   gtest_discover_tests(test_badinput_cli TEST_PREFIX badinput. PROPERTIES LABELS badinput)
 
   # Output files and resources: signals mid-write, full device, file-size limit, names, memory.
-  add_executable(test_badinput_output test_badinput_output.cpp)
+  add_executable(test_badinput_output test_badinput_output.cpp run_cli.cpp)
   target_link_libraries(test_badinput_output PRIVATE flatarm::sim GTest::gtest GTest::gtest_main flatarm_warnings)
   target_compile_definitions(test_badinput_output PRIVATE FLATARM_EXE="$<TARGET_FILE:flatarm_cli>")
   add_dependencies(test_badinput_output flatarm_cli)

@@ -9,9 +9,7 @@
 #include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -21,7 +19,6 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -31,90 +28,23 @@
 
 #include "flatarm/generator.hpp"
 #include "flatarm/sim/sim.hpp"
+#include "run_cli.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Child {
-  int status{-1};  ///< exit status, -1 when killed
-  int signal{0};   ///< the signal that ended it, 0 when it exited
-  bool timed_out{false};
-  long max_rss_kb{0};
-  std::string out, err;
-};
+using flatarm::test::slurp;
 
-struct Spawn {
-  Spawn(std::vector<std::string> a, fs::path dir) : args(std::move(a)), cwd(std::move(dir)) {}
-  std::vector<std::string> args;
-  fs::path cwd;
-  std::string stdout_path;  ///< empty: captured
-  rlim_t file_size_limit{RLIM_INFINITY};
-  int kill_signal{0};
-  std::function<bool()> kill_when;  ///< polled while the child runs; true: send kill_signal
-  double timeout_s{60};
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Child run(const Spawn& s) {
-  const fs::path io = fs::temp_directory_path() / ("flatarm-output-io-" + std::to_string(::getpid()));
-  fs::create_directories(io);
-  const std::string out_path = s.stdout_path.empty() ? (io / "stdout").string() : s.stdout_path;
-  const std::string err_path = (io / "stderr").string();
-  std::vector<std::string> storage{FLATARM_EXE};
-  storage.insert(storage.end(), s.args.begin(), s.args.end());
-  std::vector<char*> argv;
-  for (auto& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    const int in = open("/dev/null", O_RDONLY);
-    if (o < 0 || e < 0 || in < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0 || dup2(in, 0) < 0) _exit(127);
-    if (chdir(s.cwd.c_str()) != 0) _exit(127);
-    // Whatever the test runner ignores, the child starts with the default dispositions.
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) signal(sig, SIG_DFL);
-    if (s.file_size_limit != RLIM_INFINITY) {
-      const rlimit r{s.file_size_limit, s.file_size_limit};
-      if (setrlimit(RLIMIT_FSIZE, &r) != 0) _exit(127);
-    }
-    execv(FLATARM_EXE, argv.data());
-    _exit(127);
+// The options of run_cli (run_cli.hpp), built from the scratch directory, with a longer limit.
+struct Spawn : flatarm::test::CliOptions {
+  Spawn(std::vector<std::string> a, const fs::path& dir) : CliOptions(std::move(a), dir.string()) {
+    timeout_s = 60;
   }
-  Child c;
-  int wstatus = 0;
-  rusage ru{};
-  bool killed = false;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(s.timeout_s);
-  while (true) {
-    if (wait4(pid, &wstatus, WNOHANG, &ru) == pid) break;
-    if (!killed && s.kill_signal != 0 && s.kill_when && s.kill_when()) {
-      kill(pid, s.kill_signal);
-      killed = true;
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      wait4(pid, &wstatus, 0, &ru);
-      c.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  if (WIFEXITED(wstatus)) c.status = WEXITSTATUS(wstatus);
-  if (WIFSIGNALED(wstatus)) c.signal = WTERMSIG(wstatus);
-  c.max_rss_kb = ru.ru_maxrss;
-  if (s.stdout_path.empty()) c.out = slurp(out_path);
-  c.err = slurp(err_path);
-  fs::remove_all(io);
-  return c;
-}
+};
+using Child = flatarm::test::CliRun;
+
+Child run(const Spawn& s) { return flatarm::test::run_cli(FLATARM_EXE, s); }
 
 fs::path scratch(const std::string& name) {
   const fs::path d =
