@@ -48,6 +48,7 @@ enum class ViaShape : std::uint8_t { Rest, Smooth };
 template <class ScalarT, int MaxSegments, int N = 4>
 class PiecewisePolynomial {
   static_assert(MaxSegments >= 1, "at least one segment");
+  static_assert(MaxSegments <= Status::kMaxSegment + 1, "more segments than Status can name");
 
  public:
   using Scalar = ScalarT;

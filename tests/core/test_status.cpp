@@ -33,9 +33,19 @@ TEST(Status, EveryResultIsDescribedOnceAndStatusStaysSmall) {
   EXPECT_STREQ(describe(Result::ParameterNotEfficiency), describe(Rule::Efficiency));
   EXPECT_STREQ(describe(Result::ParameterNotFinite), describe(Rule::Finite));
   static_assert(std::is_trivially_copyable_v<Status>);
-  static_assert(sizeof(Status) <= 8);  // returned in a register pair on 64-bit hosts
+  static_assert(sizeof(Status) == 4);  // one register (plan() speed)
   constexpr Status def{};
   static_assert(def.ok() && def.field == Field::none && def.segment == -1 && def.joint == -1);
+  // The bit-fields hold every index a Sequence or a chain can report, and -1.
+  for (int seg : {-1, 0, 1, 31, Status::kMaxSegment})
+    for (int joint : {-1, 0, 6, Status::kMaxJoint}) {
+      const Status st{Result::EmptyInterval, Field::Ks, seg, joint};
+      EXPECT_EQ(st.segment, seg);
+      EXPECT_EQ(st.joint, joint);
+      EXPECT_EQ(st.field, Field::Ks);
+      EXPECT_EQ(st.result, Result::EmptyInterval);
+      EXPECT_NE(st, (Status{Result::EmptyInterval, Field::Ks, seg, joint == 0 ? 1 : 0}));
+    }
 }
 
 template <class Scalar>

@@ -95,7 +95,7 @@ class ChainGenerator : public FeedForward<ChainPolynomial<Scalar, N, Order>, Cha
     if (!check.ok()) return check;
     int joint = -1;
     const Result r = trajectory_.build(from, to, t1, t2, &joint);
-    if (r != Result::Ok) return {r, Field::none, -1, static_cast<std::int16_t>(joint)};
+    if (r != Result::Ok) return {r, Field::none, -1, joint};
     arm_ = Model::from(description);
     return {};
   }

@@ -47,7 +47,7 @@ struct ChainState {
 template <class Scalar, int N>
 Status validate(const ChainDescription<Scalar, N>& d) noexcept {
   // Status::joint names the joint at fault, Status::field a drive or amplifier key.
-  auto bad = [](int j, Result r) { return Status{r, Field::none, -1, static_cast<std::int16_t>(j)}; };
+  auto bad = [](int j, Result r) { return Status{r, Field::none, -1, j}; };
   for (int j = 0; j < N; ++j) {
     const JointFrame<Scalar>& f = d.joints[j];
     if (!f.origin_R.allFinite() || !f.origin_p.allFinite()) return bad(j, Result::JointOriginNotFinite);
@@ -61,7 +61,7 @@ Status validate(const ChainDescription<Scalar, N>& d) noexcept {
     for (const Field field : kDriveFields) {
       const Result e =
           check_value(kFields[static_cast<std::size_t>(field)].rule, *drive_field(drive, amp, field));
-      if (e != Result::Ok) return Status{e, field, -1, static_cast<std::int16_t>(j)};
+      if (e != Result::Ok) return Status{e, field, -1, j};
     }
   }
   if (!d.gravity.allFinite()) return bad(-1, Result::GravityNotFinite);
@@ -73,6 +73,7 @@ Status validate(const ChainDescription<Scalar, N>& d) noexcept {
 template <class ScalarT, int N>
 struct ChainModel {
   static_assert(N >= 1, "a chain has at least one joint");
+  static_assert(N <= Status::kMaxJoint + 1, "more joints than Status can name");
   using Scalar = ScalarT;
   using Flat = JointJets<Scalar, N>;
   using State = ChainState<Scalar, N>;
