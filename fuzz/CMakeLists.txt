@@ -47,8 +47,10 @@ endfunction()
 
 flatarm_fuzzer(fuzz_core)
 if(TARGET flatarm_cli_lib)
+  # The parameter files alone: builds without the commands (tools/fuzz --short builds it and
+  # fuzz_core only).
   flatarm_fuzzer(fuzz_params)
-  target_link_libraries(fuzz_params PRIVATE flatarm_cli_lib)
+  target_link_libraries(fuzz_params PRIVATE flatarm_cli_io)
   flatarm_fuzzer(fuzz_cli)
   target_link_libraries(fuzz_cli PRIVATE flatarm_cli_lib)
 endif()
