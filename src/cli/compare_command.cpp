@@ -1,4 +1,4 @@
-// `flatarm compare`: the comparison study of issue 8 (strategies x moves x model mismatch) on
+// `flatarm compare`: the comparison study (strategies x moves x model mismatch) on
 // the reference plant, as CSV and a markdown table, plus y(t) traces for plots.
 #include <CLI/CLI.hpp>
 
