@@ -30,6 +30,7 @@ add_library(flatarm_cli_lib STATIC
   simulate_command.cpp
   compare_command.cpp
   identify_command.cpp
+  encoder_options.cpp
   chain_plan.cpp
   chain_simulate.cpp)
 target_include_directories(flatarm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

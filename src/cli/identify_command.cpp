@@ -16,6 +16,8 @@
 
 #include "command.hpp"
 #include "csv.hpp"
+#include "encoder_options.hpp"
+#include "flatarm/sim/sampled.hpp"
 #include "identify.hpp"
 #include "number.hpp"
 #include "output_file.hpp"
@@ -29,6 +31,11 @@ namespace {
 struct IdentifyCommand {
   std::string data;
   bool experiment{false};
+  std::string record;  ///< --record EXPERIMENT.csv: simulate the recording of an excitation
+  ParamSource plant;   ///< --plant-params, --plant-set: the simulated arm (over --params/--set)
+  std::string encoder_counts;
+  std::string noise;
+  std::string seed;
   std::string duration;
   std::string rate;
   ParamSource source;
@@ -74,6 +81,78 @@ int run_experiment(const IdentifyCommand& cmd, const ParameterSet<double>& ps, s
       << " samples), |V| <= " << g(ps.amplifier.vmax)
       << " V; apply each voltage until the next sample and record "
       << "t,voltage,theta,alpha\n";
+  return kExitOk;
+}
+
+/// Longest excitation simulated [s]: the longest --experiment designs.
+constexpr double kMaxRecordSpan = 3600;
+
+/// The recording of an excitation on the simulated arm: the voltage held from each sample to
+/// the next on the CVODE plant at rest at y = 0, the encoders read at each sample time.
+int run_record(const IdentifyCommand& cmd, const ParameterSet<double>& ps, std::ostream& out,
+               std::ostream& err) {
+  if (!cmd.data.empty()) return fail(err, "--record takes no recording DATA (got '" + cmd.data + "')");
+  if (cmd.experiment) return fail(err, "--record and --experiment exclude each other");
+  if (!cmd.duration.empty() || !cmd.rate.empty())
+    return fail(err, "--duration and --rate go with --experiment");
+  if (!cmd.plot.empty()) return fail(err, "--plot goes with a recording, not --record");
+  std::string error;
+  ParameterSet<double> plant = ps;
+  if (!load_plant_parameters(cmd.plant, plant, error)) return fail(err, error);
+  std::uint32_t counts = 4096;
+  double noise = 0;
+  std::uint64_t seed = 0;
+  if (!parse_encoder_options(cmd.encoder_counts, cmd.noise, cmd.seed, counts, noise, seed, error))
+    return fail(err, error);
+  identify::Recording r;
+  if (!identify::read_recording(cmd.record, r, error, identify::kMaxRecordingBytes,
+                                identify::Columns::Excitation))
+    return fail(err, error);
+  // A voltage the amplifier cannot apply is a wrong file, not an experiment (and an absurd one
+  // would only make the solver fail).
+  const double vmax = plant.amplifier.vmax;
+  for (std::size_t k = 0; k < r.size(); ++k)
+    if (std::fabs(r.voltage[k]) > vmax)
+      return fail(err, cmd.record + ": voltage " + g(r.voltage[k], 17) + " V at t = " + g(r.t[k], 17) +
+                           " s exceeds the amplifier limit vmax = " + g(vmax, 17) +
+                           " V (set the plant's with --plant-set vmax=V)");
+  const double span = r.t.back() - r.t.front();
+  if (!(span <= kMaxRecordSpan))
+    return fail(
+        err, cmd.record + ": spans " + g(span, 6) + " s; at most " + g(kMaxRecordSpan) + " s are simulated");
+  Output sink(out);
+  if (!sink.open_file(cmd.output, "--output", error)) return fail(err, error);
+  sim::Options opt;
+  opt.output_times = r.t;
+  const sim::Simulation s =
+      sim::simulate(plant.arm, identify::recorded_voltage(r), {}, r.t.front(), r.t.back(), opt);
+  if (!s.ok())
+    return fail(err, std::string(sim::describe(s.error->code)) + ": " + s.error->message, kExitInternal);
+  if (s.samples.size() != r.size()) return fail(err, "the simulation missed sample times", kExitInternal);
+  // Per sample theta then alpha, as simulate --control tracking reads its encoders.
+  sim::Measurement measure(counts, noise, seed);
+  r.theta.resize(r.size());
+  r.alpha.resize(r.size());
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    r.theta[k] = measure(s.samples[k].x.theta);
+    r.alpha[k] = measure(s.samples[k].x.alpha);
+  }
+  const bool wrote =
+      write_rows(sink, "t,voltage,theta,alpha", r.size(), [&](CsvBuffer& csv, std::uint64_t k) {
+        csv.field(r.t[k]);
+        csv.field(r.voltage[k]);
+        csv.field(r.theta[k]);
+        csv.field(r.alpha[k]);
+        csv.end_row();
+      });
+  if (!wrote || !sink.commit(error))
+    return fail(err, error.empty() ? std::string("write failed") : error, kExitInternal);
+  err << "flatarm identify: recorded " << r.size() << " samples over " << g(span) << " s on the plant";
+  for (const Field f : identify::kEstimated)
+    err << " " << field_name(f) << " = " << g(field_value(plant.arm, f), 6);
+  err << "; encoders " << counts << " counts/rev" << (counts == 0 ? " (exact)" : "") << ", noise " << g(noise)
+      << " rad (seed " << seed << "); CVODE " << s.stats.steps << " steps, stick/slip switches "
+      << s.stats.switches << "\n";
   return kExitOk;
 }
 
@@ -211,6 +290,10 @@ int run(const IdentifyCommand& cmd, std::ostream& out, std::ostream& err) {
   std::string error;
   if (!load_parameters(cmd.source, ps, error) || !(error = check_parameters(ps)).empty())
     return fail(err, error);
+  if (!cmd.record.empty()) return run_record(cmd, ps, out, err);
+  if (!cmd.plant.file.empty() || !cmd.plant.sets.empty() || !cmd.encoder_counts.empty() ||
+      !cmd.noise.empty() || !cmd.seed.empty())
+    return fail(err, "--plant-params, --plant-set, --encoder-counts, --noise and --seed go with --record");
   if (cmd.experiment) {
     if (!cmd.data.empty()) return fail(err, "--experiment takes no recording (got '" + cmd.data + "')");
     if (!cmd.plot.empty()) return fail(err, "--plot goes with a recording, not --experiment");
@@ -232,7 +315,19 @@ void add_identify_command(CLI::App& app, Commands& commands) {
   sub->add_flag("--experiment", cmd->experiment, "write the excitation t,voltage (CSV) instead");
   sub->add_option("--duration", cmd->duration, "experiment length [s] (default 30)")->type_name("S");
   sub->add_option("--rate", cmd->rate, "experiment sample rate [Hz] (default 1000)")->type_name("HZ");
+  sub->add_option("--record", cmd->record,
+                  "simulate recording the excitation EXPERIMENT.csv (t,voltage) on the CVODE plant: "
+                  "writes t,voltage,theta,alpha")
+      ->type_name("EXPERIMENT.csv")
+      ->check(non_empty_path());
   add_param_options(*sub, cmd->source);
+  add_plant_options(*sub, cmd->plant);
+  sub->add_option("--encoder-counts", cmd->encoder_counts,
+                  "--record: counts per revolution of the theta and alpha encoders (default 4096; 0 = exact)")
+      ->type_name("N");
+  sub->add_option("--noise", cmd->noise, "--record: white noise on each measured angle [rad] (default 0)")
+      ->type_name("SIGMA");
+  sub->add_option("--seed", cmd->seed, "--record: seed of the measurement noise (default 0)")->type_name("N");
   add_output_option(*sub, cmd->output);
   sub->add_option("--plot", cmd->plot, "draw measured and re-simulated theta, alpha (PNG, gnuplot)")
       ->type_name("FILE.png")

@@ -52,6 +52,30 @@ void add_param_options(CLI::App& app, ParamSource& source) {
       ->allow_extra_args(false);
 }
 
+void add_plant_options(CLI::App& app, ParamSource& plant) {
+  app.add_option("--plant-params", plant.file, "plant parameters (TOML) over the planner's")
+      ->type_name("FILE");
+  app.add_option("--plant-set", plant.sets, "override one plant parameter (repeatable), after --plant-params")
+      ->type_name("KEY=VALUE");
+}
+
+bool load_plant_parameters(const ParamSource& plant, ParameterSet<double>& p, std::string& error) {
+  if (!plant.file.empty() && !load_toml_file(plant.file, p, error)) {
+    error = "--plant-params: " + error;
+    return false;
+  }
+  for (const std::string& s : plant.sets)
+    if (!apply_set(s, p, error)) {
+      error.insert(0, "--plant-set: ");
+      return false;
+    }
+  if (std::string why = check_parameters(p); !why.empty()) {
+    error = "plant " + why;
+    return false;
+  }
+  return true;
+}
+
 bool load_toml(std::string_view toml_text, std::string_view source_name, ParameterSet<double>& p,
                std::string& error) {
   toml::table table;

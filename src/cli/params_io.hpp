@@ -41,6 +41,14 @@ bool apply_set(std::string_view assignment, ParameterSet<double>& p, std::string
 /// Table 1, then the file, then the --set list. Does not validate (see check_parameters).
 bool load_parameters(const ParamSource& source, ParameterSet<double>& p, std::string& error);
 
+/// Adds --plant-params FILE and --plant-set KEY=VALUE (repeatable): a simulated plant that
+/// differs from the parameters the command otherwise uses.
+void add_plant_options(CLI::App& app, ParamSource& plant);
+
+/// The plant: `p` (the command's parameters), then plant.file, then each of plant.sets, then
+/// checked. Messages name --plant-params, --plant-set or "plant".
+bool load_plant_parameters(const ParamSource& plant, ParameterSet<double>& p, std::string& error);
+
 /// The core's Status in words: "parameter Ks must be > 0 (got -1)" for a parameter (with
 /// the value from `p`: Parameters or ParameterSet), the description of the derived quantity or other result
 /// otherwise.

@@ -13,6 +13,7 @@
 #include "chain_simulate.hpp"
 #include "command.hpp"
 #include "csv.hpp"
+#include "encoder_options.hpp"
 #include "flatarm/sim/sampled.hpp"
 #include "flatarm/sim/sim.hpp"
 #include "flatarm/tracker.hpp"
@@ -87,19 +88,7 @@ bool parse_x0(const std::string& text, sim::PlantState& x, std::string& error) {
 bool plant_parameters(const SimulateCommand& cmd, const Plan& plan, Parameters<double>& p,
                       std::string& error) {
   ParameterSet<double> set{plan.params, plan.amplifier};
-  if (!cmd.plant.file.empty() && !load_toml_file(cmd.plant.file, set, error)) {
-    error = "--plant-params: " + error;
-    return false;
-  }
-  for (const std::string& s : cmd.plant.sets)
-    if (!apply_set(s, set, error)) {
-      error.insert(0, "--plant-set: ");
-      return false;
-    }
-  if (std::string why = check_parameters(set); !why.empty()) {
-    error = "plant " + why;
-    return false;
-  }
+  if (!load_plant_parameters(cmd.plant, set, error)) return false;
   p = set.arm;
   return true;
 }
@@ -162,33 +151,11 @@ bool resolve_tracking(const SimulateCommand& cmd, Setup& s, std::string& error) 
   }
   s.sampled.rate = rate;
   s.design.rate = rate;
-  if (!cmd.encoder_counts.empty()) {
-    double counts = 0;
-    if (!parse_option(cmd.encoder_counts, "--encoder-counts", counts, error)) return false;
-    if (counts < 0 || counts != std::floor(counts) || counts > 1e9) {
-      error = "--encoder-counts: '" + cmd.encoder_counts + "' is not a whole number in [0, 1e9]";
-      return false;
-    }
-    s.sampled.counts = static_cast<std::uint32_t>(counts);
-  }
+  if (!parse_encoder_options(cmd.encoder_counts, cmd.noise, cmd.seed, s.sampled.counts, s.sampled.noise,
+                             s.sampled.seed, error))
+    return false;
   // The filter assumes the encoders it is given (0: exact angles).
   s.design.counts_per_rev = static_cast<double>(s.sampled.counts);
-  if (!cmd.noise.empty()) {
-    if (!parse_option(cmd.noise, "--noise", s.sampled.noise, error)) return false;
-    if (s.sampled.noise < 0) {
-      error = "--noise: must be >= 0";
-      return false;
-    }
-  }
-  if (!cmd.seed.empty()) {
-    double seed = 0;
-    if (!parse_option(cmd.seed, "--seed", seed, error)) return false;
-    if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0) {
-      error = "--seed: '" + cmd.seed + "' is not a whole number >= 0";
-      return false;
-    }
-    s.sampled.seed = static_cast<std::uint64_t>(seed);
-  }
   if (!cmd.poles.empty()) {
     std::vector<double> v;
     std::size_t start = 0;
@@ -459,11 +426,7 @@ void add_simulate_command(CLI::App& app, Commands& commands) {
       ->type_name("THETA,THETA_DOT,ALPHA,ALPHA_DOT");
   sub->add_option("--t-end", cmd->t_end, "end of the simulation [s]; default t2 + hold")
       ->type_name("SECONDS");
-  sub->add_option("--plant-params", cmd->plant.file, "plant parameters (TOML) over the planner's")
-      ->type_name("FILE");
-  sub->add_option("--plant-set", cmd->plant.sets,
-                  "override one plant parameter (repeatable), after --plant-params")
-      ->type_name("KEY=VALUE");
+  add_plant_options(*sub, cmd->plant);
   sub->add_option("--rtol", cmd->rtol, "CVODE relative tolerance (default 1e-10)")->type_name("X");
   sub->add_option("--atol", cmd->atol, "CVODE absolute tolerance on every state (default 1e-12)")
       ->type_name("X");

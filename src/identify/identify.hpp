@@ -50,13 +50,19 @@ inline constexpr std::size_t kMaxRecordingBytes = std::size_t(256) << 20;
 /// Fewest samples a recording must have.
 inline constexpr std::size_t kMinSamples = 200;
 
+/// The columns a CSV must name: a recording's, or an excitation's (t and voltage only; theta
+/// and alpha are then left empty).
+enum class Columns { Recording, Excitation };
+
 /// Parses CSV text with a header naming at least t, voltage, theta and alpha (any order, other
-/// columns ignored). False with a message naming the problem (line and column).
-bool parse_recording(const std::string& text, const std::string& source, Recording& out, std::string& error);
+/// columns ignored; t and voltage only for Columns::Excitation). False with a message naming
+/// the problem (line and column).
+bool parse_recording(const std::string& text, const std::string& source, Recording& out, std::string& error,
+                     Columns columns = Columns::Recording);
 
 /// Reads and parses a file, refusing more than max_bytes (a device or pipe that never ends).
 bool read_recording(const std::string& path, Recording& out, std::string& error,
-                    std::size_t max_bytes = kMaxRecordingBytes);
+                    std::size_t max_bytes = kMaxRecordingBytes, Columns columns = Columns::Recording);
 
 /// The recording's voltage as a simulator input, held between samples.
 sim::Input recorded_voltage(const Recording& r);

@@ -45,9 +45,12 @@ Cell parse_cell(std::string_view s, double& v) {
 
 }  // namespace
 
-bool parse_recording(const std::string& text, const std::string& source, Recording& out, std::string& error) {
+bool parse_recording(const std::string& text, const std::string& source, Recording& out, std::string& error,
+                     Columns columns) {
   out = {};
   static constexpr const char* kNames[4] = {"t", "voltage", "theta", "alpha"};
+  const int n_columns = columns == Columns::Recording ? 4 : 2;
+  const std::string expected = columns == Columns::Recording ? "t,voltage,theta,alpha" : "t,voltage";
   std::size_t pos = 0, line_no = 0;
   auto next_line = [&](std::string_view& line) {
     if (pos >= text.size()) return false;
@@ -60,13 +63,13 @@ bool parse_recording(const std::string& text, const std::string& source, Recordi
   };
   std::string_view line;
   if (!next_line(line) || trim(line).empty()) {
-    error = source + ": empty file: expected a header naming t,voltage,theta,alpha";
+    error = source + ": empty file: expected a header naming " + expected;
     return false;
   }
   const std::vector<std::string_view> header = split(line);
   long column[4] = {-1, -1, -1, -1};
   for (std::size_t c = 0; c < header.size(); ++c)
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < n_columns; ++k)
       if (header[c] == kNames[k]) {
         if (column[k] >= 0) {
           error = source + ":1: duplicate column '" + kNames[k] + "' (columns " +
@@ -75,14 +78,14 @@ bool parse_recording(const std::string& text, const std::string& source, Recordi
         }
         column[k] = static_cast<long>(c);
       }
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < n_columns; ++k)
     if (column[k] < 0) {
-      error = source + ":1: missing column '" + kNames[k] + "' (the header must name t,voltage,theta,alpha)";
+      error = source + ":1: missing column '" + kNames[k] + "' (the header must name " + expected + ")";
       return false;
     }
   std::vector<double>* dest[4] = {&out.t, &out.voltage, &out.theta, &out.alpha};
   const std::size_t guess = std::count(text.begin(), text.end(), '\n');
-  for (auto* d : dest) d->reserve(guess);
+  for (int k = 0; k < n_columns; ++k) dest[k]->reserve(guess);
   while (next_line(line)) {
     if (trim(line).empty()) continue;  // blank lines (e.g. a trailing one) are skipped
     const std::vector<std::string_view> cells = split(line);
@@ -91,7 +94,7 @@ bool parse_recording(const std::string& text, const std::string& source, Recordi
               " fields, the header has " + std::to_string(header.size());
       return false;
     }
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < n_columns; ++k) {
       double v = 0;
       const std::string_view cell = cells[static_cast<std::size_t>(column[k])];
       const Cell c = parse_cell(cell, v);
@@ -120,7 +123,8 @@ bool parse_recording(const std::string& text, const std::string& source, Recordi
   return true;
 }
 
-bool read_recording(const std::string& path, Recording& out, std::string& error, std::size_t max_bytes) {
+bool read_recording(const std::string& path, Recording& out, std::string& error, std::size_t max_bytes,
+                    Columns columns) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) {
     error = path + ": cannot open for reading";
@@ -143,7 +147,7 @@ bool read_recording(const std::string& path, Recording& out, std::string& error,
     error = path + ": read error";
     return false;
   }
-  return parse_recording(text, path, out, error);
+  return parse_recording(text, path, out, error, columns);
 }
 
 sim::Input recorded_voltage(const Recording& r) {

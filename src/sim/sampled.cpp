@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <random>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -73,12 +72,7 @@ Simulation simulate_sampled(const Parameters<double>& plant, const Controller& c
   if (times.empty()) times = {t0, t_end};
   const double T = 1.0 / options.rate;
   const auto periods = static_cast<std::uint64_t>(std::ceil((t_end - t0) * options.rate - 1e-9));
-  std::mt19937_64 rng(options.seed);
-  std::normal_distribution<double> noise(0.0, options.noise > 0 ? options.noise : 1.0);
-  auto measure = [&](double angle) {
-    const double n = options.noise > 0 ? noise(rng) : 0.0;
-    return quantize(angle + n, options.counts);
-  };
+  Measurement measure(options.counts, options.noise, options.seed);
   PlantState x = x0;
   std::size_t next = 0;
   Options piece = options.solver;

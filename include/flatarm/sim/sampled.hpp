@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <vector>
 
 #include "flatarm/parameters.hpp"
@@ -36,6 +37,22 @@ struct SampledOptions {
 
 /// An angle as an encoder with `counts` per revolution reports it: the nearest count.
 double quantize(double angle, std::uint32_t counts) noexcept;
+
+/// The encoders' reading of an angle: white noise of standard deviation `noise` [rad] (from a
+/// generator seeded by `seed`), then quantize(). Each call with noise > 0 draws the next noise
+/// value, so a sequence of readings is reproducible from the seed and the call order.
+class Measurement {
+ public:
+  Measurement(std::uint32_t counts, double noise, std::uint64_t seed)
+      : counts_(counts), noise_(noise), rng_(seed), normal_(0.0, noise > 0 ? noise : 1.0) {}
+  double operator()(double angle) { return quantize(angle + (noise_ > 0 ? normal_(rng_) : 0.0), counts_); }
+
+ private:
+  std::uint32_t counts_;
+  double noise_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_;
+};
 
 /// Runs the loop from x0 at t0 to t_end. Samples are reported at options.solver.output_times
 /// (t0 and t_end when empty); SimSample::input is the voltage held at that time. Statistics
