@@ -25,3 +25,10 @@ if(TARGET flatarm_cli)
   identify_exe_test(identify_experiment "identify|--experiment|--duration|1" 0 1001 "^t,voltage\n0,15\n0.001,15\n" "")
   identify_exe_test(identify_missing_file "identify|/nonexistent/recording.csv" 2 0 "" "cannot open")
 endif()
+
+# flatarm identify --record: the simulated recording, end to end.
+if(TARGET flatarm_cli_test_support)
+  add_executable(test_identify_record test_record.cpp)
+  target_link_libraries(test_identify_record PRIVATE flatarm_identify flatarm_cli_test_support)
+  gtest_discover_tests(test_identify_record PROPERTIES LABELS "identify;cli")
+endif()
