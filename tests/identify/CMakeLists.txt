@@ -24,6 +24,8 @@ if(TARGET flatarm_cli)
   endfunction()
   identify_exe_test(identify_experiment "identify|--experiment|--duration|1" 0 1001 "^t,voltage\n0,15\n0.001,15\n" "")
   identify_exe_test(identify_missing_file "identify|/nonexistent/recording.csv" 2 0 "" "cannot open")
+  identify_exe_test(identify_record_missing_file "identify|--record|/nonexistent/experiment.csv" 2 0 ""
+                    "cannot open")
 endif()
 
 # flatarm identify --record: the simulated recording, end to end.
