@@ -1,5 +1,6 @@
-// `flatarm identify`: the excitation to record (--experiment), or the arm's Ks, JL, m, Jh, b
-// and fc estimated from a recording of it, written as a parameter file for --params.
+// `flatarm identify`: the excitation to record (--experiment), its recording on the simulated
+// plant (--record), or the arm's Ks, JL, m, Jh, b and fc estimated from a recording of it,
+// written as a parameter file for --params.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -308,8 +309,8 @@ void add_identify_command(CLI::App& app, Commands& commands) {
   auto cmd = std::make_shared<IdentifyCommand>();
   CLI::App* sub = app.add_subcommand(
       "identify",
-      "write the identification experiment (--experiment), or estimate Ks, JL, m, Jh, b, fc "
-      "from a recording of it as a parameter file for --params");
+      "write the identification experiment (--experiment), simulate recording it (--record), or "
+      "estimate Ks, JL, m, Jh, b, fc from a recording of it as a parameter file for --params");
   sub->add_option("DATA", cmd->data, "recording: CSV with columns t,voltage,theta,alpha (SI units)")
       ->type_name("DATA.csv");
   sub->add_flag("--experiment", cmd->experiment, "write the excitation t,voltage (CSV) instead");
