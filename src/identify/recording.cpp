@@ -80,7 +80,9 @@ bool parse_recording(const std::string& text, const std::string& source, Recordi
       }
   for (int k = 0; k < n_columns; ++k)
     if (column[k] < 0) {
-      error = source + ":1: missing column '" + kNames[k] + "' (the header must name " + expected + ")";
+      error = source + ":1: missing column '" + kNames[k] + "' (the header must name ";
+      error += expected;
+      error += ')';
       return false;
     }
   std::vector<double>* dest[4] = {&out.t, &out.voltage, &out.theta, &out.alpha};
