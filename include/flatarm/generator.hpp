@@ -231,22 +231,20 @@ class Generator : public FeedForward<BoundaryPolynomial<Scalar, N>, Model<Scalar
 
   /// a and b have the same bits in every field (so the same model; NaN never matches, and
   /// params_ holds only validated values).
+  /// Called only where kReuse holds, so Scalar is float or double.
   static bool same_bits(const Parameters<Scalar>& a, const Parameters<Scalar>& b) noexcept {
-    if constexpr (sizeof(Scalar) == 8 || sizeof(Scalar) == 4) {
-      using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
-      Bits diff = 0;
-      auto bits = [](Scalar v) noexcept {
-        Bits u;
-        std::memcpy(&u, &v, sizeof u);
-        return u;
-      };
+    using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+    static_assert(sizeof(Bits) == sizeof(Scalar), "model reuse is for float and double");
+    Bits diff = 0;
+    auto bits = [](Scalar v) noexcept {
+      Bits u;
+      std::memcpy(&u, &v, sizeof u);
+      return u;
+    };
 #define FLATARM_FIELD_DIFF(name, def, unit, text, rule) diff |= bits(a.name) ^ bits(b.name);
-      FLATARM_PARAMETER_FIELDS(FLATARM_FIELD_DIFF)
+    FLATARM_PARAMETER_FIELDS(FLATARM_FIELD_DIFF)
 #undef FLATARM_FIELD_DIFF
-      return diff == 0;
-    } else {
-      return std::memcmp(&a, &b, sizeof a) == 0;  // padding may differ: then only a new model
-    }
+    return diff == 0;
   }
 
   /// Storage for a polynomial, not initialised until used (the usual plan does not).

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "cli_test.hpp"
+#include "scratch_dir.hpp"
 #include "params_io.hpp"
 #include "simulated.hpp"
 
@@ -20,18 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class IdentifyCli : public ::testing::Test {
+class IdentifyCli : public ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("flatarm-identify-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name)) << text;
-    return path(name);
-  }
+  IdentifyCli() : ScratchDirTest("flatarm-identify-test-") {}
   static std::string csv(const Recording& r, const std::string& header = "t,voltage,theta,alpha") {
     std::ostringstream os;
     os.precision(17);
@@ -49,7 +41,6 @@ class IdentifyCli : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out));
     return r.err;
   }
-  fs::path dir_;
 };
 
 Recording small_good() {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_test.hpp"
+#include "scratch_dir.hpp"
 #include "flatarm/sim/sampled.hpp"
 #include "params_io.hpp"
 #include "simulated.hpp"
@@ -29,18 +30,9 @@ std::string g17(double v) {
   return os.str();
 }
 
-class IdentifyRecord : public ::testing::Test {
+class IdentifyRecord : public ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("flatarm-record-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name)) << text;
-    return path(name);
-  }
+  IdentifyRecord() : ScratchDirTest("flatarm-record-test-") {}
   /// The experiment file of `seconds` s (flatarm identify --experiment).
   std::string experiment(double seconds) {
     const std::string out = path("exp.csv");
@@ -75,7 +67,6 @@ class IdentifyRecord : public ::testing::Test {
   std::string expect_rejected(const std::string& text) {
     return expect_status({"--record", write("bad.csv", text)});
   }
-  fs::path dir_;
 };
 
 /// An excitation file with `n` rows at 1 kHz of `volts`.
